@@ -1,0 +1,30 @@
+# Two commands do all the set-up on a fresh machine: `make demo` and `make test`.
+VENV ?= .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+
+.PHONY: setup demo test bench clean-venv
+
+setup: $(STAMP)
+
+$(STAMP): setup.cfg pyproject.toml scripts/ensure-system-libs.sh
+	@sh scripts/ensure-system-libs.sh
+	@test -x $(PY) || python3 -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	@# The CPU build of torch 2.13.0 (small); anywhere it is not available, any build in the supported range.
+	$(PY) -m pip install -q torch==2.13.0 || $(PY) -m pip install -q 'torch>=2.2,<2.15'
+	$(PY) -m pip install -q -e '.[test]'
+	@touch $(STAMP)
+
+demo: $(STAMP)
+	$(VENV)/bin/smplicit-fit body --out demo-body --pose t --force
+	@echo "Body mesh: demo-body/body.ply   preview: demo-body/preview.png"
+
+test: $(STAMP)
+	$(PY) -m pytest -q
+
+bench: $(STAMP)
+	$(PY) bench/bench_body.py
+
+clean-venv:
+	rm -rf $(VENV)

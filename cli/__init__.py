@@ -1,0 +1,1 @@
+"""The smplicit-fit command line: argument parsing, progress display, and turning results into files."""

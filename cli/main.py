@@ -1,0 +1,72 @@
+"""Entry point: `smplicit-fit COMMAND ...`; `smplicit-fit SCAN --out DIR` is short for `smplicit-fit fit SCAN ...`."""
+import argparse
+import importlib
+import sys
+
+from smplicit_fit.errors import InputError
+
+# name -> (module under cli/ or None when not built yet, one-line help)
+COMMANDS = {
+    "fit": (None, "fit a body and separate garment meshes to a 3D scan (the main job)"),
+    "photos": (None, "photo set -> cameras -> scan -> fit (photogrammetry to avatar)"),
+    "bench": (None, "Sizer-style benchmark: make or read scans, fit, score against baselines, report"),
+    "sample": (None, "generate a garment from the garment model (prototype, latent code, PCA edits)"),
+    "edit": (None, "change a fitted garment's cut or style, re-extract and re-pose it"),
+    "repose": (None, "pose a fitted outfit (body and garments) anew"),
+    "train": (None, "train a garment model on the synthetic wardrobe"),
+    "wardrobe": ("cli.wardrobe_cmd", "synthesize procedural garments and labelled scans"),
+    "body": ("cli.body_cmd", "write the body model alone (shape, pose, preview)"),
+}
+
+
+def _common(parser):
+    parser.add_argument("--seed", type=int, default=0, help="seed of every random step (default 0)")
+    parser.add_argument("--quiet", action="store_true", help="no progress display")
+
+
+def build_parser():
+    parser = argparse.ArgumentParser(
+        prog="smplicit-fit",
+        description="Fit a body plus separate, editable garment meshes to 3D scans of dressed people "
+        "(SMPLicit method; Anny body by default). `smplicit-fit SCAN --out DIR` runs `fit`.",
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name, (module, summary) in COMMANDS.items():
+        p = sub.add_parser(name, help=summary, description=summary)
+        _common(p)
+        if module is None:
+            p.add_argument("rest", nargs=argparse.REMAINDER, help=argparse.SUPPRESS)
+        else:
+            importlib.import_module(module).add_arguments(p)
+    return parser
+
+
+def _normalise_argv(argv):
+    if argv and argv[0] not in COMMANDS and not argv[0].startswith("-"):
+        return ["fit"] + argv
+    return argv
+
+
+def main(argv=None) -> int:
+    argv = _normalise_argv(list(sys.argv[1:] if argv is None else argv))
+    parser = build_parser()
+    if not argv:
+        parser.print_help()
+        return 2
+    args = parser.parse_args(argv)
+    module, _ = COMMANDS[args.command]
+    if module is None:
+        print(f"smplicit-fit {args.command}: not built yet in this version", file=sys.stderr)
+        return 2
+    try:
+        return int(importlib.import_module(module).run(args) or 0)
+    except InputError as error:
+        print(f"smplicit-fit {args.command}: error: {error}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print(f"smplicit-fit {args.command}: interrupted; nothing was written", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

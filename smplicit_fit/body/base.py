@@ -1,0 +1,125 @@
+"""The one interface every body model implements; garments, fitting and posing talk only to it."""
+from typing import NamedTuple
+
+import numpy as np
+import torch
+
+from . import skinning
+from .joints import FITTING_JOINTS, JOINT_INDEX
+from .prior import PosePrior
+
+POSE_KINDS = ("t_pose", "a_star", "a_pose", "rest")
+
+# Hip opening of the A*-pose (radians, each leg outwards about the forward axis): the original release
+# opens SMPL's hips by 0.04; the value is the same here so that pant legs and skirts sit on separated legs.
+A_STAR_HIP_ANGLE = 0.04
+# Arms lowered from the T-pose for the generic A-pose (radians): a common scanning stance.
+A_POSE_SHOULDER_ANGLE = 0.8
+
+
+class BodyOutput(NamedTuple):
+    """Result of a body model's forward pass, all in the canonical frame (metres, y up, facing +z)."""
+
+    vertices: torch.Tensor  # (B, V, 3) posed vertices
+    joints: torch.Tensor  # (B, J, 3) posed fitting joints, in FITTING_JOINTS order
+    transforms: torch.Tensor  # (B, V, 3, 4) per-vertex skinning maps from the shaped rest pose to this pose
+
+
+class UVLayout(NamedTuple):
+    coords: np.ndarray  # (T, 2) texture coordinates in [0, 1], v up
+    faces: np.ndarray  # (F, 3) texture-coordinate indices of each mesh face
+
+
+class BodyModel(torch.nn.Module):
+    """Differentiable body: shape (B, S) and pose (B, J, 3) axis-angles relative to the T-pose.
+
+    Subclasses set `name`, `shape_names`, `faces`, `uv`, `part_labels` and implement `forward`.
+    """
+
+    name: str
+    shape_names: tuple
+    joint_names = FITTING_JOINTS
+    faces: np.ndarray
+    uv: UVLayout
+    part_labels: np.ndarray
+
+    def __init__(self):
+        super().__init__()
+        self.prior = PosePrior()
+
+    # --- to implement -------------------------------------------------------------------------------------
+    def forward(self, shape: torch.Tensor, pose: torch.Tensor, transl: torch.Tensor | None = None) -> BodyOutput:
+        raise NotImplementedError
+
+    def default_shape(self, batch: int = 1) -> torch.Tensor:
+        raise NotImplementedError
+
+    def rest_pose(self, shape: torch.Tensor) -> torch.Tensor:
+        """The model's own rest pose as a pose (B, J, 3); zeros where the rest pose is the T-pose."""
+        return self.zero_pose(shape.shape[0])
+
+    # --- shared -------------------------------------------------------------------------------------------
+    @property
+    def num_vertices(self) -> int:
+        return int(self.part_labels.shape[0])
+
+    @property
+    def dtype(self) -> torch.dtype:
+        return self.prior.lower.dtype
+
+    def zero_pose(self, batch: int = 1) -> torch.Tensor:
+        return torch.zeros(batch, len(FITTING_JOINTS), 3, dtype=self.dtype)
+
+    def shape_from_dict(self, values: dict[str, float]) -> torch.Tensor:
+        """Shape (1, S) from named values; unnamed ones keep their default."""
+        unknown = set(values) - set(self.shape_names)
+        if unknown:
+            raise ValueError(f"unknown shape parameter(s) {sorted(unknown)}; this body has {list(self.shape_names)}")
+        shape = self.default_shape(1).clone()
+        for key, value in values.items():
+            shape[0, self.shape_names.index(key)] = float(value)
+        return shape
+
+    def pose_preset(self, kind: str, shape: torch.Tensor) -> torch.Tensor:
+        """Named poses (B, J, 3): 't_pose', 'a_star' (T-pose, hips opened), 'a_pose' (arms lowered), 'rest'."""
+        batch = shape.shape[0]
+        if kind == "rest":
+            return self.rest_pose(shape)
+        pose = self.zero_pose(batch).to(shape)
+        if kind == "t_pose":
+            return pose
+        if kind == "a_star":
+            pose[:, JOINT_INDEX["left_hip"], 2] = A_STAR_HIP_ANGLE
+            pose[:, JOINT_INDEX["right_hip"], 2] = -A_STAR_HIP_ANGLE
+            return pose
+        if kind == "a_pose":
+            pose[:, JOINT_INDEX["left_shoulder"], 2] = -A_POSE_SHOULDER_ANGLE
+            pose[:, JOINT_INDEX["right_shoulder"], 2] = A_POSE_SHOULDER_ANGLE
+            return pose
+        raise ValueError(f"unknown pose kind {kind!r}; expected one of {POSE_KINDS}")
+
+    def canonical_output(self, shape: torch.Tensor, kind: str = "t_pose") -> BodyOutput:
+        return self.forward(shape, self.pose_preset(kind, shape))
+
+    def canonical(self, shape: torch.Tensor, kind: str = "t_pose") -> torch.Tensor:
+        """Vertices (B, V, 3) of the shaped body in a canonical pose: 't_pose' or 'a_star'."""
+        return self.canonical_output(shape, kind).vertices
+
+    def _canonical_to_posed(self, shape, pose, transl, kind):
+        canonical = self.canonical_output(shape, kind)
+        posed = self.forward(shape, pose, transl)
+        maps = skinning.compose_affine(posed.transforms, skinning.invert_affine(canonical.transforms))
+        return canonical, posed, maps
+
+    def pose_points(self, points_canonical, shape, pose, transl=None, kind: str = "t_pose"):
+        """Points (B, N, 3) on or near the body in the canonical pose `kind` -> the posed body's frame.
+
+        Each point follows the skinning of its nearest canonical body vertex; differentiable in shape and pose.
+        """
+        canonical, _, maps = self._canonical_to_posed(shape, pose, transl, kind)
+        return skinning.pose_with_nearest_vertex(points_canonical, canonical.vertices, maps)
+
+    def unpose_points(self, points_posed, shape, pose, transl=None, kind: str = "t_pose"):
+        """Inverse of `pose_points`: posed points (B, N, 3) -> the canonical pose `kind`."""
+        canonical, posed, maps = self._canonical_to_posed(shape, pose, transl, kind)
+        return skinning.unpose_with_nearest_vertex(points_posed, canonical.vertices, posed.vertices, maps)

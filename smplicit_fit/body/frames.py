@@ -1,0 +1,63 @@
+"""The library's one canonical frame, and the conversions at its edges.
+
+Canonical frame (every array the library hands out): metres, y up, the body facing +z, its left side
+towards +x. This is the frame of SMPL-family files, so they need no conversion; Anny is built z-up
+facing -y and is rotated once, inside its body model.
+"""
+import numpy as np
+import torch
+
+# Anny (x, y, z) -> canonical (x, z, -y): a rotation of -90 degrees about x.
+ANNY_TO_CANONICAL = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
+
+AXES = {"+x": (0, 1.0), "-x": (0, -1.0), "+y": (1, 1.0), "-y": (1, -1.0), "+z": (2, 1.0), "-z": (2, -1.0)}
+
+
+def up_axis_rotation(up: str) -> np.ndarray:
+    """Rotation (3, 3) taking a frame whose up axis is `up` ('+x', '-y', ...) to one with +y up.
+
+    The forward direction is not known from the up axis alone; the fitter resolves yaw itself.
+    """
+    if up not in AXES:
+        raise ValueError(f"up axis must be one of {sorted(AXES)}, got {up!r}")
+    axis, sign = AXES[up]
+    source_up = np.zeros(3)
+    source_up[axis] = sign
+    return rotation_between(source_up, np.array([0.0, 1.0, 0.0]))
+
+
+def rotation_between(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Smallest rotation (3, 3) taking unit vector a to unit vector b (a half turn about x or z if opposite)."""
+    a = np.asarray(a, float) / np.linalg.norm(a)
+    b = np.asarray(b, float) / np.linalg.norm(b)
+    v = np.cross(a, b)
+    c = float(np.dot(a, b))
+    if c < -1 + 1e-9:
+        helper = np.array([1.0, 0.0, 0.0]) if abs(a[0]) < 0.9 else np.array([0.0, 0.0, 1.0])
+        axis = np.cross(a, helper)
+        axis /= np.linalg.norm(axis)
+        return 2.0 * np.outer(axis, axis) - np.eye(3)
+    vx = np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
+    return np.eye(3) + vx + vx @ vx / (1.0 + c)
+
+
+def rotation_between_torch(a: torch.Tensor, b: torch.Tensor, eps: float = 1e-9) -> torch.Tensor:
+    """Differentiable smallest rotations (..., 3, 3) taking directions a (..., 3) to b (..., 3).
+
+    Used for the shape-dependent T-pose, where a and b are never opposite.
+    """
+    a = a / a.norm(dim=-1, keepdim=True).clamp_min(eps)
+    b = b / b.norm(dim=-1, keepdim=True).clamp_min(eps)
+    v = torch.linalg.cross(a, b)
+    c = (a * b).sum(-1)
+    zero = torch.zeros_like(c)
+    vx = torch.stack(
+        [
+            torch.stack([zero, -v[..., 2], v[..., 1]], -1),
+            torch.stack([v[..., 2], zero, -v[..., 0]], -1),
+            torch.stack([-v[..., 1], v[..., 0], zero], -1),
+        ],
+        -2,
+    )
+    eye = torch.eye(3, dtype=a.dtype, device=a.device).expand(vx.shape)
+    return eye + vx + vx @ vx / (1.0 + c)[..., None, None].clamp_min(eps)

@@ -1,0 +1,93 @@
+"""Posing and unposing of free points with the skinning of their nearest body vertex (paper Sec. 3.5, 4.2).
+
+Pure functions on tensors; the body models supply the per-vertex transforms.
+"""
+import numpy as np
+import torch
+from scipy.spatial import cKDTree
+
+
+def nearest_vertices(vertices: torch.Tensor, points: torch.Tensor) -> torch.Tensor:
+    """Index (B, N) of the nearest of the vertices (B, V, 3) for each point (B, N, 3); no gradient."""
+    out = []
+    for verts, pts in zip(vertices.detach().cpu().numpy(), points.detach().cpu().numpy()):
+        out.append(cKDTree(verts, leafsize=16).query(pts, workers=-1)[1])
+    return torch.as_tensor(np.stack(out), dtype=torch.long, device=points.device)
+
+
+def invert_affine(transforms: torch.Tensor) -> torch.Tensor:
+    """Inverse of affine maps (..., 3, 4); blended skinning transforms are not rigid, so a full inverse."""
+    linear_inv = torch.linalg.inv(transforms[..., :3])
+    return torch.cat([linear_inv, -(linear_inv @ transforms[..., 3:])], dim=-1)
+
+
+def compose_affine(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
+    """a after b, both (..., 3, 4)."""
+    return torch.cat([a[..., :3] @ b[..., :3], a[..., :3] @ b[..., 3:] + a[..., 3:]], dim=-1)
+
+
+def apply_affine(transforms: torch.Tensor, points: torch.Tensor) -> torch.Tensor:
+    """Apply per-point maps (B, N, 3, 4) to points (B, N, 3)."""
+    return (transforms[..., :3] @ points[..., None])[..., 0] + transforms[..., 3]
+
+
+def gather_vertex_transforms(transforms: torch.Tensor, index: torch.Tensor) -> torch.Tensor:
+    """Pick per-vertex maps (B, V, 3, 4) at vertex indices (B, N) -> (B, N, 3, 4)."""
+    return torch.gather(transforms, 1, index[..., None, None].expand(-1, -1, 3, 4))
+
+
+def pose_with_nearest_vertex(points, source_vertices, source_to_target):
+    """Move points (B, N, 3) given in the source pose with the map of their nearest source vertex.
+
+    source_vertices: (B, V, 3); source_to_target: (B, V, 3, 4) per-vertex maps source -> target pose.
+    """
+    index = nearest_vertices(source_vertices, points)
+    return apply_affine(gather_vertex_transforms(source_to_target, index), points)
+
+
+def _consistent_source_vertex(points, source_vertices, target_vertices, target_to_source, candidates):
+    """Vertex index (N,) whose map sends each target-pose point to a place where that vertex is the nearest
+    source vertex, so that posing the unposed point gives the point back.
+
+    points (N, 3), source/target_vertices (V, 3) as numpy; target_to_source (V, 3, 4) as a tensor.
+    """
+    target_tree = cKDTree(target_vertices)
+    source_tree = cKDTree(source_vertices)
+    maps = target_to_source.detach()
+    points_t = torch.as_tensor(points, dtype=maps.dtype)
+    index = target_tree.query(points, workers=-1)[1]
+    unposed = apply_affine(maps[index], points_t).numpy()
+    check = source_tree.query(unposed, workers=-1)[1]
+    bad = np.nonzero(check != index)[0]
+    if len(bad):
+        _, cand = target_tree.query(points[bad], k=candidates, workers=-1)  # (n_bad, K), nearest first
+        trial = apply_affine(maps[cand], points_t[bad, None, :].expand(-1, candidates, -1)).numpy()
+        own = np.linalg.norm(trial - source_vertices[cand], axis=-1)
+        best = source_tree.query(trial.reshape(-1, 3), workers=-1)[0].reshape(own.shape)
+        # 0 where the candidate is consistent; argmin keeps the nearest consistent one, or else the least wrong.
+        gap = np.round(own - best, 7)
+        index[bad] = cand[np.arange(len(bad)), gap.argmin(axis=1)]
+    return index
+
+
+def unpose_with_nearest_vertex(points, source_vertices, target_vertices, source_to_target, candidates: int = 8):
+    """Inverse of `pose_with_nearest_vertex`: points (B, N, 3) in the target pose back to the source pose.
+
+    Each point takes the map of a vertex chosen so that posing the result returns the point exactly: the
+    nearest target vertex when that is consistent, otherwise the nearest consistent one of its `candidates`
+    nearest target vertices (where body parts come close in the target pose, the nearest one can belong to
+    another limb). Differentiable in the maps, not in the discrete choice. Where skinning folds space (two
+    canonical points map to one posed point) the nearer of the two is returned.
+    """
+    target_to_source = invert_affine(source_to_target)
+    index = [
+        _consistent_source_vertex(p, s, t, m, candidates)
+        for p, s, t, m in zip(
+            points.detach().cpu().numpy(),
+            source_vertices.detach().cpu().numpy(),
+            target_vertices.detach().cpu().numpy(),
+            target_to_source.cpu(),
+        )
+    ]
+    index = torch.as_tensor(np.stack(index), dtype=torch.long, device=points.device)
+    return apply_affine(gather_vertex_transforms(target_to_source, index), points)

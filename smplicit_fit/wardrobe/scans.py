@@ -1,0 +1,237 @@
+"""Labelled synthetic scans: a posed, dressed body as a 3D scanner and its software would deliver it.
+
+A near-A-pose body of varied shape wears an outfit (upper garment, optionally a second open layer,
+pants or a skirt, optionally shoes and hair). Only what rays from many directions around the person
+reach is kept, as a scanner sees it; a Poisson reconstruction closes it as scanning software does;
+each vertex is labelled by the surface it came from (0 skin, 1 upper, 2 pants, 3 skirt, 4 shoes,
+5 hair); optional noise and holes. Ground truth keeps the body, the posed garments and the outfit.
+"""
+from dataclasses import dataclass, field
+
+import numpy as np
+import open3d as o3d
+import torch
+import trimesh
+from scipy.spatial import cKDTree
+
+from ..body import JOINT_INDEX
+from . import catalog
+from .bodies import sample_shape
+from .body_context import BodyContext
+from .garment import Garment
+
+LABELS = {"skin": 0, "upper": 1, "pants": 2, "skirt": 3, "shoes": 4, "hair": 5}
+
+# Standard deviation (radians) of the pose variation around the A-pose, per fitting joint.
+POSE_JITTER = {
+    "pelvis": 0.05,
+    "spine1": 0.05,
+    "spine2": 0.05,
+    "spine3": 0.04,
+    "neck": 0.08,
+    "head": 0.1,
+    "left_collar": 0.04,
+    "right_collar": 0.04,
+    "left_shoulder": 0.15,
+    "right_shoulder": 0.15,
+    "left_elbow": 0.15,
+    "right_elbow": 0.15,
+    "left_wrist": 0.1,
+    "right_wrist": 0.1,
+    "left_hip": 0.05,
+    "right_hip": 0.05,
+    "left_knee": 0.05,
+    "right_knee": 0.05,
+}
+
+
+@dataclass
+class ScanOptions:
+    target_vertices: int = 50_000
+    views: int = 40  # ray-casting directions around the person
+    ray_spacing: float = 0.004  # metres between parallel rays of one view
+    poisson_depth: int = 9
+    noise: float = 0.0  # metres, Gaussian along the normals
+    holes: int = 0  # patches removed, as where a scanner saw nothing
+    shoes_probability: float = 0.6
+    hair_probability: float = 0.6
+    two_layers_probability: float = 0.25
+    skirt_probability: float = 0.3
+
+
+@dataclass
+class SyntheticScan:
+    vertices: np.ndarray  # (N, 3) canonical frame, metres
+    faces: np.ndarray
+    labels: np.ndarray  # (N,) uint8
+    body_shape: np.ndarray
+    body_pose: np.ndarray  # (J, 3) axis-angles relative to the T-pose
+    body_vertices: np.ndarray  # posed
+    garments: list  # posed Garment objects (canonical ones are rebuilt from params)
+    outfit: list = field(default_factory=list)  # per garment: class, type, params
+
+
+def sample_pose(body, shape, rng) -> torch.Tensor:
+    pose = body.pose_preset("a_pose", shape).clone()
+    for name, sigma in POSE_JITTER.items():
+        pose[0, JOINT_INDEX[name]] += torch.as_tensor(rng.normal(0, sigma, 3), dtype=pose.dtype)
+    # Elbows bend one way only; knees stay nearly straight.
+    for side, sign in (("left", -1.0), ("right", 1.0)):
+        pose[0, JOINT_INDEX[f"{side}_elbow"], 1] = sign * abs(float(rng.normal(0.15, 0.15)))
+        pose[0, JOINT_INDEX[f"{side}_knee"], 0] = abs(float(rng.normal(0.03, 0.04)))
+    return pose
+
+
+def sample_outfit(ctx: BodyContext, rng, options: ScanOptions) -> list:
+    """Canonical garments of one outfit; every garment is valid (redrawn otherwise)."""
+    from .dataset import garment_problems
+
+    def draw(cls, type_name=None, tries=6):
+        for _ in range(tries):
+            garment = catalog.sample_garment(ctx, cls, rng, type_name)
+            if not garment_problems(ctx, garment):
+                return garment
+        return None
+
+    inner = draw("upper")
+    outfit = [inner]
+    if inner is not None and inner.type != "jacket" and rng.random() < options.two_layers_probability:
+        # An open jacket over the first layer: looser than it, so that it lies outside.
+        jacket = draw("upper", "jacket")
+        if jacket is not None:
+            params = dict(jacket.params, loose=min(1.0, max(jacket.params["loose"], inner.params["loose"] + 0.3)))
+            outfit.append(catalog.build_from_params(ctx, "upper", "jacket", params))
+    outfit.append(draw("skirt" if rng.random() < options.skirt_probability else "pants"))
+    if rng.random() < options.shoes_probability:
+        outfit.append(draw("shoes"))
+    hooded = any(g is not None and g.params.get("hood", 0) > 0.5 for g in outfit)
+    if rng.random() < options.hair_probability and not hooded:
+        hair = draw("hair")
+        if hair is not None:
+            # Falling hair lies over the outermost upper garment.
+            loosest = max([g.params["loose"] for g in outfit if g is not None and g.cls == "upper"], default=0.0)
+            outfit.append(catalog.build_from_params(ctx, "hair", hair.type, dict(hair.params, lift=min(1.0, loosest + 0.1))))
+    return [g for g in outfit if g is not None]
+
+
+def mirrored_shoe(shoe: Garment) -> Garment:
+    """The right shoe: the left one mirrored across the body's mid-plane."""
+    vertices = shoe.vertices * np.array([-1.0, 1.0, 1.0])
+    return Garment(shoe.cls, shoe.type, shoe.params, vertices, shoe.faces[:, ::-1].copy(), shoe.pose)
+
+
+def pose_garment(body, shape, pose, garment: Garment) -> Garment:
+    points = torch.as_tensor(garment.vertices, dtype=body.dtype)[None]
+    with torch.no_grad():
+        posed = body.pose_points(points, shape, pose, kind=garment.pose)[0].numpy().astype(np.float64)
+    return Garment(garment.cls, garment.type, garment.params, posed, garment.faces, "posed")
+
+
+def visible_points(meshes, options: ScanOptions, rng):
+    """Surface points seen by parallel rays from `views` directions spread over the sphere.
+
+    meshes: list of (vertices, faces, label). Returns points (M, 3), normals facing the rays (M, 3), labels (M,).
+    """
+    vertices = np.concatenate([m[0] for m in meshes])
+    offsets = np.cumsum([0] + [len(m[0]) for m in meshes])[:-1]
+    faces = np.concatenate([m[1] + o for m, o in zip(meshes, offsets)])
+    face_labels = np.concatenate([np.full(len(m[1]), m[2]) for m in meshes])
+    scene = o3d.t.geometry.RaycastingScene()
+    scene.add_triangles(o3d.core.Tensor(vertices.astype(np.float32)), o3d.core.Tensor(faces.astype(np.uint32)))
+    centre = 0.5 * (vertices.min(0) + vertices.max(0))
+    radius = 0.5 * np.linalg.norm(vertices.max(0) - vertices.min(0)) + 0.05
+    # Directions on a Fibonacci sphere, flattened towards the horizon like a scanning booth's cameras.
+    k = np.arange(options.views) + 0.5
+    elevation = np.arcsin(np.clip(1 - 2 * k / options.views, -1, 1)) * 0.8
+    azimuth = np.pi * (1 + 5**0.5) * k + rng.uniform(0, 2 * np.pi)
+    directions = np.stack([np.cos(elevation) * np.sin(azimuth), np.sin(elevation), np.cos(elevation) * np.cos(azimuth)], 1)
+    grid = np.arange(-radius, radius, options.ray_spacing)
+    gu, gv = np.meshgrid(grid, grid)
+    gu, gv = gu.ravel(), gv.ravel()
+    points, normals, labels = [], [], []
+    face_normals = trimesh.triangles.normals(vertices[faces])[0]
+    for d in directions:
+        look = -d
+        up = np.array([0.0, 1.0, 0.0]) if abs(look[1]) < 0.95 else np.array([1.0, 0.0, 0.0])
+        right = np.cross(look, up)
+        right /= np.linalg.norm(right)
+        up = np.cross(right, look)
+        origins = centre + d * (radius + 0.1) + gu[:, None] * right + gv[:, None] * up
+        rays = np.concatenate([origins, np.tile(look, (len(origins), 1))], 1).astype(np.float32)
+        hits = scene.cast_rays(o3d.core.Tensor(rays))
+        t = hits["t_hit"].numpy()
+        ok = np.isfinite(t)
+        prim = hits["primitive_ids"].numpy()[ok]
+        points.append(origins[ok] + t[ok, None] * look)
+        n = face_normals[prim]
+        n = np.where((n @ look)[:, None] > 0, -n, n)  # face the ray
+        normals.append(n)
+        labels.append(face_labels[prim])
+    return np.concatenate(points), np.concatenate(normals), np.concatenate(labels)
+
+
+def reconstruct(points, normals, options: ScanOptions, rng):
+    """Closed surface through the seen points (screened Poisson), trimmed where no point supports it."""
+    cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points))
+    cloud.normals = o3d.utility.Vector3dVector(normals)
+    cloud = cloud.voxel_down_sample(0.003)
+    with o3d.utility.VerbosityContextManager(o3d.utility.VerbosityLevel.Error):
+        mesh, density = o3d.geometry.TriangleMesh.create_from_point_cloud_poisson(
+            cloud, depth=options.poisson_depth, n_threads=1
+        )
+    density = np.asarray(density)
+    mesh.remove_vertices_by_mask(density < np.quantile(density, 0.02))
+    if len(mesh.triangles) > 2 * options.target_vertices:
+        mesh = mesh.simplify_quadric_decimation(2 * options.target_vertices)
+    mesh.remove_degenerate_triangles()
+    mesh.remove_unreferenced_vertices()
+    return np.asarray(mesh.vertices), np.asarray(mesh.triangles)
+
+
+def punch_holes(vertices, faces, count, rng, radius=(0.03, 0.07)):
+    """Remove `count` round patches; returns the remaining vertices, faces and the kept vertex indices."""
+    centres = vertices[rng.choice(len(vertices), count, replace=False)]
+    tree = cKDTree(vertices)
+    drop = np.zeros(len(vertices), bool)
+    for c in centres:
+        drop[tree.query_ball_point(c, rng.uniform(*radius))] = True
+    keep_faces = faces[~drop[faces].any(1)]
+    used = np.unique(keep_faces)
+    remap = np.full(len(vertices), -1)
+    remap[used] = np.arange(len(used))
+    return vertices[used], remap[keep_faces], used
+
+
+def make_scan(body, rng: np.random.Generator, options: ScanOptions = ScanOptions()) -> SyntheticScan:
+    shape = torch.as_tensor(sample_shape(body, rng), dtype=body.dtype)[None]
+    ctx = BodyContext(body, shape)
+    pose = sample_pose(body, shape, rng)
+    outfit = sample_outfit(ctx, rng, options)
+    posed = []
+    for garment in outfit:
+        parts = [garment, mirrored_shoe(garment)] if garment.cls == "shoes" else [garment]
+        posed.extend(pose_garment(body, shape, pose, g) for g in parts)
+    with torch.no_grad():
+        body_out = body.forward(shape, pose)
+    body_vertices = body_out.vertices[0].numpy().astype(np.float64)
+    meshes = [(body_vertices, body.faces, LABELS["skin"])] + [(g.vertices, g.faces, LABELS[g.cls]) for g in posed]
+    points, normals, point_labels = visible_points(meshes, options, rng)
+    vertices, faces = reconstruct(points, normals, options, rng)
+    # Each vertex takes the label of the nearest seen point.
+    labels = point_labels[cKDTree(points).query(vertices, workers=-1)[1]].astype(np.uint8)
+    if options.noise > 0:
+        vertex_normals = trimesh.Trimesh(vertices, faces, process=False).vertex_normals
+        vertices = vertices + vertex_normals * rng.normal(0, options.noise, (len(vertices), 1))
+    if options.holes > 0:
+        vertices, faces, kept = punch_holes(vertices, faces, options.holes, rng)
+        labels = labels[kept]
+    return SyntheticScan(
+        vertices=vertices,
+        faces=faces,
+        labels=labels,
+        body_shape=shape[0].numpy().astype(np.float64),
+        body_pose=pose[0].numpy().astype(np.float64),
+        body_vertices=body_vertices,
+        garments=posed,
+        outfit=[{"class": g.cls, "type": g.type, "params": g.params} for g in outfit],
+    )
