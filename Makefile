@@ -3,7 +3,7 @@ VENV ?= .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: setup demo test bench clean-venv
+.PHONY: setup demo test bench weights clean-venv
 
 setup: $(STAMP)
 
@@ -17,8 +17,13 @@ $(STAMP): setup.cfg pyproject.toml scripts/ensure-system-libs.sh
 	@touch $(STAMP)
 
 demo: $(STAMP)
-	$(VENV)/bin/smplicit-fit body --out demo-body --pose t --force
-	@echo "Body mesh: demo-body/body.ply   preview: demo-body/preview.png"
+	$(VENV)/bin/smplicit-fit examples/scan.ply --out outfit --force
+
+# Retrain the shipped garment models from their recorded recipes (hours on 2 cores; resumable).
+weights: $(STAMP)
+	for c in upper pants skirt shoes hair; do \
+		$(VENV)/bin/smplicit-fit train $$c --out runs/$$c --seed 0 && cp runs/$$c/$$c.pt smplicit_fit/garments/weights/$$c.pt || exit 1; \
+	done
 
 test: $(STAMP)
 	$(PY) -m pytest -q

@@ -7,13 +7,13 @@ from smplicit_fit.errors import InputError
 
 # name -> (module under cli/ or None when not built yet, one-line help)
 COMMANDS = {
-    "fit": (None, "fit a body and separate garment meshes to a 3D scan (the main job)"),
+    "fit": ("cli.fit_cmd", "fit a body and separate garment meshes to a 3D scan (the main job)"),
     "photos": (None, "photo set -> cameras -> scan -> fit (photogrammetry to avatar)"),
-    "bench": (None, "Sizer-style benchmark: make or read scans, fit, score against baselines, report"),
-    "sample": (None, "generate a garment from the garment model (prototype, latent code, PCA edits)"),
+    "bench": ("cli.bench_cmd", "Sizer-style benchmark: make or read scans, fit, score against baselines, report"),
+    "sample": ("cli.sample_cmd", "generate a garment from the garment model (prototype, latent code, PCA edits)"),
     "edit": (None, "change a fitted garment's cut or style, re-extract and re-pose it"),
     "repose": (None, "pose a fitted outfit (body and garments) anew"),
-    "train": (None, "train a garment model on the synthetic wardrobe"),
+    "train": ("cli.train_cmd", "train a garment model on the synthetic wardrobe"),
     "wardrobe": ("cli.wardrobe_cmd", "synthesize procedural garments and labelled scans"),
     "body": ("cli.body_cmd", "write the body model alone (shape, pose, preview)"),
 }

@@ -44,7 +44,7 @@ def check_height(height: float, units: str, name: str) -> None:
     size = "small" if metres < MIN_HEIGHT_M else "large"
     raise InputError(
         f"{name} is {metres:.3g} m tall read as {UNIT_NAMES[units]} ({height:.4g} in the file): too {size} for a person "
-        f"({MIN_HEIGHT_M:g}-{MAX_HEIGHT_M:g} m); pass the right --units or check the file"
+        f"({MIN_HEIGHT_M:g}-{MAX_HEIGHT_M:g} m); pass the right --units, or crop the scan to the person"
     )
 
 
@@ -53,8 +53,9 @@ def detect_up(points: np.ndarray, centroid: np.ndarray) -> tuple[str, str]:
 
     points (N, 3) in the file's frame; centroid (3,) the surface's (area- or point-weighted) centroid.
     The axis is the one of the longest extent; among near-ties (a T-pose spans about its height) the
-    one along which the surface is least symmetric. Up points from the bounding-box midpoint
-    towards the centroid.
+    one along which the surface is least symmetric. Up points to the end whose cross-section is
+    clearly smaller (a head, against two feet or a pedestal); when the two ends are alike, from the
+    bounding-box midpoint towards the centroid (torso, head and arms outweigh the legs).
     """
     lo, hi = points.min(axis=0), points.max(axis=0)
     extent = hi - lo
@@ -63,6 +64,9 @@ def detect_up(points: np.ndarray, centroid: np.ndarray) -> tuple[str, str]:
     ties = np.flatnonzero(extent >= _TIE_RATIO * extent[longest])
     axis = int(ties[np.argmax(np.abs(offset[ties]))]) if len(ties) > 1 else longest
     sign = "+" if offset[axis] >= 0 else "-"
+    ends = _end_spreads(points, axis, lo[axis], hi[axis])
+    if ends is not None and max(ends) > 1.5 * min(ends):
+        sign = "+" if ends[1] < ends[0] else "-"
     up = f"{sign}{_AXIS_NAMES[axis]}"
     if len(ties) > 1:
         tied = " and ".join(_AXIS_NAMES[i] for i in ties)
@@ -70,6 +74,19 @@ def detect_up(points: np.ndarray, centroid: np.ndarray) -> tuple[str, str]:
     else:
         how = "longest extent"
     return up, f"up axis detected as {up} ({how}); pass --up to override"
+
+
+def _end_spreads(points, axis, lo, hi, share=0.08):
+    """Cross-section areas (bounding boxes across the axis) of the lowest and highest `share` of the extent."""
+    height = hi - lo
+    others = [k for k in range(3) if k != axis]
+    spreads = []
+    for end in (points[:, axis] < lo + share * height, points[:, axis] > hi - share * height):
+        if end.sum() < 3:
+            return None
+        box = np.ptp(points[end][:, others], axis=0)
+        spreads.append(float(box[0] * box[1]))
+    return spreads
 
 
 def validate_units(units: str) -> str:

@@ -43,6 +43,20 @@ CATALOG = {
 }
 
 
+REGION_BOX = {
+    "upper": upper.region_box,
+    "pants": lower.region_box,
+    "skirt": lower.region_box,
+    "shoes": accessories.shoe_box,
+    "hair": accessories.hair_box,
+}
+
+
+def region_box(ctx, cls: str):
+    """(lo, hi): where any garment of the class can be on this body; distance samples are drawn in it."""
+    return REGION_BOX[cls](ctx)
+
+
 def garment_type(cls: str, name: str) -> GarmentType:
     for entry in CATALOG[cls]:
         if entry.name == name:

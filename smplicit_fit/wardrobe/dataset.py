@@ -73,8 +73,8 @@ def make_garment(ctx: BodyContext, job: GarmentJob, seed: int):
 
 
 def sample_arrays(ctx: BodyContext, garment: Garment, rng, n_points=SAMPLE_POINTS) -> dict:
-    lo, hi = samples.sample_box(garment)
-    points, distance = samples.distance_samples(garment, n_points, rng, box=(lo, hi))
+    lo, hi = catalog.region_box(ctx, garment.cls)
+    points, distance = samples.distance_samples(garment, n_points, rng, box=(lo, hi), body_vertices=ctx.vertices[garment.pose])
     covered = samples.coverage(ctx, garment)
     occlusion = samples.occlusion_image(ctx, covered)
     return {

@@ -3,12 +3,8 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from ..garment_classes import CANONICAL_POSE, CLASSES, D_MAX  # noqa: F401  (re-exported for the wardrobe)
 from . import mesh_ops
-
-CLASSES = ("upper", "pants", "skirt", "shoes", "hair")
-CANONICAL_POSE = {"upper": "t_pose", "pants": "a_star", "skirt": "a_star", "shoes": "t_pose", "hair": "t_pose"}
-# Unsigned-distance clip (metres) of the training targets, as in the original release.
-D_MAX = {"upper": 0.10, "pants": 0.10, "skirt": 0.10, "shoes": 0.01, "hair": 0.10}
 # Boundary loops each garment type must have (its topology), by (class, type).
 EXPECTED_LOOPS = {
     ("upper", "tank"): 4,  # neck, hem, two armholes

@@ -1,6 +1,7 @@
 """Training data of one garment: unsigned-distance samples and the body's UV occlusion map (paper Sec. 3.2-3.3)."""
 import numpy as np
 import open3d as o3d
+import trimesh
 
 from ..body import occlusion_map
 from .body_context import BodyContext
@@ -8,9 +9,11 @@ from .fields import MeshDistance
 from .garment import D_MAX, Garment
 
 OCCLUSION_SIZE = 128
-# Shares of the distance samples: uniform in the box, near the surface (wide), near the surface (tight).
-SAMPLE_MIX = (0.3, 0.35, 0.35)
-NEAR_SIGMA = {"wide": 0.02, "tight": 0.004}
+# Shares of the distance samples: uniform in the class's region box, near the garment (wide), near the
+# garment (tight), and near the body within the region: the last tell the model where this garment is
+# absent although others of its class are there (no sleeves on a tank).
+SAMPLE_MIX = (0.25, 0.25, 0.35, 0.15)
+NEAR_SIGMA = {"wide": 0.02, "tight": 0.004, "body": 0.02}
 
 
 def sample_box(garment: Garment, margin: float = 0.08):
@@ -20,35 +23,37 @@ def sample_box(garment: Garment, margin: float = 0.08):
 
 def surface_points(vertices, faces, count, rng):
     """Area-uniform random points on a triangle mesh."""
-    tri = vertices[faces]
-    area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
-    face = rng.choice(len(faces), size=count, p=area / area.sum())
-    r1, r2 = rng.random(count), rng.random(count)
-    s = np.sqrt(r1)
-    w = np.stack([1 - s, s * (1 - r2), s * r2], 1)
-    return (tri[face] * w[:, :, None]).sum(1)
+    mesh = trimesh.Trimesh(vertices, faces, process=False)
+    return trimesh.sample.sample_surface(mesh, count, seed=rng)[0]
 
 
-def distance_samples(garment: Garment, count: int, rng: np.random.Generator, box=None):
-    """Points (count, 3) and their unsigned distance (count,) to the garment, clipped at the class's d_max."""
+def distance_samples(garment: Garment, count: int, rng: np.random.Generator, box=None, body_vertices=None):
+    """Points (count, 3) and their unsigned distance (count,) to the garment, clipped at the class's d_max.
+
+    box: the region to sample uniformly (default: the garment's bounds grown by 8 cm); body_vertices: the
+    body in the garment's pose, for the samples near the body (skipped if None)."""
     lo, hi = box if box is not None else sample_box(garment)
     d_max = D_MAX[garment.cls]
-    n_uniform = int(count * SAMPLE_MIX[0])
-    n_wide = int(count * SAMPLE_MIX[1])
-    n_tight = count - n_uniform - n_wide
+    n_uniform, n_wide, n_tight = (int(count * share) for share in SAMPLE_MIX[:3])
+    n_body = count - n_uniform - n_wide - n_tight
+    if body_vertices is None:
+        n_tight, n_body = n_tight + n_body, 0
     scale = min(1.0, d_max / 0.1)  # shoes: a narrower band, matching their smaller d_max
     uniform = lo + (hi - lo) * rng.random((n_uniform, 3))
     wide = surface_points(garment.vertices, garment.faces, n_wide, rng) + rng.normal(0, NEAR_SIGMA["wide"] * scale, (n_wide, 3))
     tight = surface_points(garment.vertices, garment.faces, n_tight, rng) + rng.normal(0, NEAR_SIGMA["tight"] * scale, (n_tight, 3))
-    points = np.concatenate([uniform, wide, tight])
+    parts = [uniform, wide, tight]
+    if n_body:
+        inside = np.all((body_vertices > lo) & (body_vertices < hi), axis=1)
+        anchors = body_vertices[inside] if inside.any() else body_vertices
+        parts.append(anchors[rng.integers(0, len(anchors), n_body)] + rng.normal(0, NEAR_SIGMA["body"] * scale, (n_body, 3)))
+    points = np.clip(np.concatenate(parts), lo, hi)  # stored quantised within the box
     distance = MeshDistance(garment.vertices, garment.faces).unsigned(points)
     return points, np.minimum(distance, d_max)
 
 
 def coverage(ctx: BodyContext, garment: Garment, reach: float = 0.15) -> np.ndarray:
     """Per body vertex (V,) 1 where the garment covers it: a ray along the vertex normal meets the garment."""
-    import trimesh
-
     vertices = ctx.vertices[garment.pose]
     normals = trimesh.Trimesh(vertices, ctx.faces, process=False).vertex_normals
     scene = o3d.t.geometry.RaycastingScene()

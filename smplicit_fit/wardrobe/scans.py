@@ -15,12 +15,11 @@ import trimesh
 from scipy.spatial import cKDTree
 
 from ..body import JOINT_INDEX
+from ..garment_classes import LABELS
 from . import catalog
 from .bodies import sample_shape
 from .body_context import BodyContext
 from .garment import Garment
-
-LABELS = {"skin": 0, "upper": 1, "pants": 2, "skirt": 3, "shoes": 4, "hair": 5}
 
 # Standard deviation (radians) of the pose variation around the A-pose, per fitting joint.
 POSE_JITTER = {
@@ -101,7 +100,15 @@ def sample_outfit(ctx: BodyContext, rng, options: ScanOptions) -> list:
         if jacket is not None:
             params = dict(jacket.params, loose=min(1.0, max(jacket.params["loose"], inner.params["loose"] + 0.3)))
             outfit.append(catalog.build_from_params(ctx, "upper", "jacket", params))
-    outfit.append(draw("skirt" if rng.random() < options.skirt_probability else "pants"))
+    lower = draw("skirt" if rng.random() < options.skirt_probability else "pants")
+    if lower is not None and inner is not None:
+        outfit[0], lower = _layer(ctx, inner, lower, tucked=rng.random() < 0.4)
+        if len(outfit) > 1 and outfit[1].type == "jacket":  # the jacket stays outside the lower garment
+            jacket = outfit[1]
+            outfit[1] = catalog.build_from_params(
+                ctx, "upper", "jacket", dict(jacket.params, loose=min(1.0, max(jacket.params["loose"], lower.params["loose"] + 0.25)))
+            )
+    outfit.append(lower)
     if rng.random() < options.shoes_probability:
         outfit.append(draw("shoes"))
     hooded = any(g is not None and g.params.get("hood", 0) > 0.5 for g in outfit)
@@ -112,6 +119,29 @@ def sample_outfit(ctx: BodyContext, rng, options: ScanOptions) -> list:
             loosest = max([g.params["loose"] for g in outfit if g is not None and g.cls == "upper"], default=0.0)
             outfit.append(catalog.build_from_params(ctx, "hair", hair.type, dict(hair.params, lift=min(1.0, loosest + 0.1))))
     return [g for g in outfit if g is not None]
+
+
+def _layer(ctx: BodyContext, upper_garment: Garment, lower_garment: Garment, tucked: bool):
+    """Make an upper and a lower garment lie one over the other where they overlap: either the top is tucked
+    in (its hem a little below the waistband, the lower garment looser) or it hangs over (the top looser)."""
+    from .lower import waist_height
+    from .upper import hem_height
+
+    lm_upper = ctx.landmarks("t_pose")
+    waist_y = waist_height(ctx.landmarks("a_star"), lower_garment.params["waist"])
+    if hem_height(lm_upper, upper_garment.params["hem"]) > waist_y + 0.01:
+        return upper_garment, lower_garment  # no overlap: a crop top
+    if tucked:
+        grid = np.linspace(0, 1, 101)
+        heights = np.array([hem_height(lm_upper, h) for h in grid])
+        hem = float(grid[np.argmin(np.abs(heights - (waist_y - 0.05)))])
+        upper_garment = catalog.build_from_params(ctx, "upper", upper_garment.type, dict(upper_garment.params, hem=hem))
+        loose = min(1.0, max(lower_garment.params["loose"], upper_garment.params["loose"] + 0.2))
+        lower_garment = catalog.build_from_params(ctx, lower_garment.cls, lower_garment.type, dict(lower_garment.params, loose=loose))
+    else:
+        loose = min(1.0, max(upper_garment.params["loose"], lower_garment.params["loose"] + 0.2))
+        upper_garment = catalog.build_from_params(ctx, "upper", upper_garment.type, dict(upper_garment.params, loose=loose))
+    return upper_garment, lower_garment
 
 
 def mirrored_shoe(shoe: Garment) -> Garment:
@@ -172,6 +202,8 @@ def visible_points(meshes, options: ScanOptions, rng):
 
 def reconstruct(points, normals, options: ScanOptions, rng):
     """Closed surface through the seen points (screened Poisson), trimmed where no point supports it."""
+    valid = np.isfinite(normals).all(1) & (np.linalg.norm(normals, axis=1) > 0.5)  # degenerate faces have none
+    points, normals = points[valid], normals[valid]
     cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points))
     cloud.normals = o3d.utility.Vector3dVector(normals)
     cloud = cloud.voxel_down_sample(0.003)

@@ -1,0 +1,219 @@
+"""Garment-model quality, the numbers we quote (JSON in bench/results/garment_model.json):
+
+1. Reconstruction of held-out wardrobe garments (seeds never used in training) by optimising z only:
+   mean two-way surface distance per class and type (targets: <= 5 mm upper, pants, skirt; <= 4 mm
+   shoes; <= 8 mm hair), and the genus of the extracted shell against the source's boundary loops - 1.
+2. Random samples from the stored latent distribution: share with one main component and a plausible
+   extent (target >= 95% of 100).
+3. Interpretability: correlation of the first PCA direction of z_cut with sleeve length (upper) and leg
+   length (pants) over the held-out codes (target |r| >= 0.8); interpolation tshirt -> hoodie and
+   tshirt -> jacket (contact sheet bench/results/interpolation.png, every step valid).
+4. Re-targeting: one code on 5 very different bodies, share of garment vertices outside the body
+   (target >= 98%).
+
+Run: python bench/bench_garment_model.py [--per-type 4] [--random 100] [--resolution 256] [--classes ...]
+"""
+import argparse
+import os
+import sys
+import time
+
+import numpy as np
+import torch
+import trimesh
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from common import write_result  # noqa: E402
+
+from smplicit_fit import render  # noqa: E402
+from smplicit_fit.body import load_body_model  # noqa: E402
+from smplicit_fit.garments.generate import garment_mesh  # noqa: E402
+from smplicit_fit.garments.model import load_garment_model  # noqa: E402
+from smplicit_fit.garments.reconstruct import fit_code  # noqa: E402
+from smplicit_fit.wardrobe import catalog, samples  # noqa: E402
+from smplicit_fit.wardrobe.bodies import sample_shape  # noqa: E402
+from smplicit_fit.wardrobe.body_context import BodyContext  # noqa: E402
+from smplicit_fit.wardrobe.fields import MeshDistance  # noqa: E402
+from smplicit_fit.wardrobe.garment import EXPECTED_LOOPS  # noqa: E402
+from smplicit_fit.wardrobe.mesh_ops import euler_characteristic  # noqa: E402
+
+TARGET_MM = {"upper": 5.0, "pants": 5.0, "skirt": 5.0, "shoes": 4.0, "hair": 8.0}
+HELD_OUT_SEED = 9000  # training data uses seeds 101-105
+RESULTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results")
+
+
+def two_way_distance(vertices, faces, source_vertices, source_faces, n=20000, seed=0):
+    """Mean surface distance (m) source -> reconstruction and reconstruction -> source, area-sampled."""
+    src = trimesh.sample.sample_surface(trimesh.Trimesh(source_vertices, source_faces, process=False), n, seed=seed)[0]
+    rec = trimesh.sample.sample_surface(trimesh.Trimesh(vertices, faces, process=False), n, seed=seed)[0]
+    to_rec = MeshDistance(vertices, faces).unsigned(src)
+    to_src = MeshDistance(source_vertices, source_faces).unsigned(rec)
+    return float(to_rec.mean()), float(to_src.mean())
+
+
+def main_component(vertices, faces):
+    pieces = trimesh.Trimesh(vertices, faces, process=False).split(only_watertight=False)
+    if not pieces:
+        return None, 0
+    sizes = np.array([len(p.faces) for p in pieces])
+    return pieces[int(sizes.argmax())], len(pieces)
+
+
+def shell_genus(mesh):
+    return (2 - euler_characteristic(np.asarray(mesh.vertices), np.asarray(mesh.faces))) // 2
+
+
+def plausible(model, body, shape, mesh) -> bool:
+    """One main component (>= 90% of faces) spanning at least a fifth of the class's box on its longest axis."""
+    if mesh is None or len(mesh.faces) == 0:
+        return False
+    pieces = trimesh.Trimesh(mesh.vertices, mesh.faces, process=False).split(only_watertight=False)
+    sizes = np.array([len(p.faces) for p in pieces])
+    lo, hi = model.box(body, shape)
+    main = pieces[int(sizes.argmax())]
+    return sizes.max() >= 0.9 * sizes.sum() and np.ptp(main.vertices, axis=0).max() > 0.2 * (hi - lo).max()
+
+
+def held_out(body, cls, per_type, rng_seed):
+    """(BodyContext, garment, samples) of per_type garments of every type of the class, on new bodies."""
+    out = []
+    for t, entry in enumerate(catalog.CATALOG[cls]):
+        for k in range(per_type):
+            rng = np.random.default_rng([HELD_OUT_SEED, rng_seed, t, k])
+            ctx = BodyContext(body, torch.as_tensor(sample_shape(body, rng), dtype=body.dtype)[None])
+            garment = catalog.sample_garment(ctx, cls, rng, entry.name)
+            points, distance = samples.distance_samples(garment, 30000, rng)
+            out.append((ctx, garment, points, distance))
+    return out
+
+
+def reconstruction(model, body, cls, per_type, resolution):
+    rows = []
+    for ctx, garment, points, distance in held_out(body, cls, per_type, hash(cls) % 1000):
+        z = fit_code(model, body, ctx.shape, points, distance, iterations=300)
+        mesh = garment_mesh(model, body, ctx.shape, torch.as_tensor(z), resolution=resolution)
+        if cls == "shoes":  # the source is the left shoe; compare with the reconstruction's left half
+            keep = mesh.vertices[mesh.faces].mean(1)[:, 0] > 0
+            faces = mesh.faces[keep]
+        else:
+            faces = mesh.faces
+        src_to_rec, rec_to_src = two_way_distance(mesh.vertices, faces, garment.vertices, garment.faces)
+        main, pieces = main_component(mesh.vertices, faces)
+        expected = EXPECTED_LOOPS.get((cls, garment.type))
+        genus = shell_genus(main) if main is not None else None
+        rows.append({
+            "type": garment.type,
+            "params": garment.params,
+            "z": z.tolist(),
+            "source_to_reconstruction_mm": 1000 * src_to_rec,
+            "reconstruction_to_source_mm": 1000 * rec_to_src,
+            "two_way_mm": 500 * (src_to_rec + rec_to_src),
+            "pieces": pieces,
+            "genus": genus,
+            "expected_genus": expected - 1 if expected else None,
+        })
+        print(f"  {cls}/{garment.type}: two-way {rows[-1]['two_way_mm']:.2f} mm, genus {genus} (expected {rows[-1]['expected_genus']})", flush=True)
+    return rows
+
+
+def summarise(rows, cls):
+    by_type = {}
+    for row in rows:
+        by_type.setdefault(row["type"], []).append(row)
+    summary = {
+        "mean_two_way_mm": float(np.mean([r["two_way_mm"] for r in rows])),
+        "target_mm": TARGET_MM[cls],
+        "per_type_mm": {t: float(np.mean([r["two_way_mm"] for r in rs])) for t, rs in by_type.items()},
+        "genus_match": float(np.mean([r["genus"] == r["expected_genus"] for r in rows if r["expected_genus"] is not None] or [np.nan])),
+    }
+    return summary
+
+
+def correlation(model, rows, key):
+    cut = np.array([r["z"][: model.cut_dim] for r in rows])
+    values = np.array([r["params"][key] for r in rows])
+    projection = (cut - model.latent.mean[: model.cut_dim]) @ model.latent.cut_components[0]
+    return float(np.corrcoef(projection, values)[0, 1])
+
+
+def random_validity(model, body, count, resolution):
+    rng = np.random.default_rng(0)
+    shape = body.default_shape()
+    ok = 0
+    for z in model.latent.sample(rng, count):
+        mesh = garment_mesh(model, body, shape, torch.as_tensor(z), resolution=resolution)
+        ok += plausible(model, body, shape, mesh)
+    return ok / count
+
+
+def interpolation_sheet(model, body, resolution, path):
+    shape = body.default_shape()
+    with torch.no_grad():
+        skin = body.canonical(shape, model.pose_kind)[0].numpy()
+    tiles, captions, valid = [], [], []
+    for end in ("hoodie", "jacket"):
+        a, b = model.latent.prototypes["tshirt"], model.latent.prototypes[end]
+        for t in np.linspace(0, 1, 6):
+            mesh = garment_mesh(model, body, shape, torch.as_tensor((1 - t) * a + t * b), resolution=resolution)
+            valid.append(plausible(model, body, shape, mesh))
+            drawables = [render.Drawable(skin, body.faces, color=render.PALETTE["skin"]),
+                         render.Drawable(mesh.vertices, mesh.faces, color=render.PALETTE["upper"])]
+            tiles.append(render.render(drawables, "front", 220))
+            captions.append(f"tshirt->{end} {t:.1f}")
+    render.save_png(path, render.contact_sheet(tiles, 6, captions, tile_height=220))
+    return float(np.mean(valid))
+
+
+def retargeting(model, body, z, resolution):
+    shapes = [
+        {"gender": 0.0, "weight": 0.05, "muscle": 0.2, "height": 0.6},
+        {"gender": 1.0, "weight": 0.95, "height": 0.25},
+        {"gender": 0.0, "muscle": 0.9, "weight": 0.6, "height": 0.5},
+        {"gender": 1.0, "weight": 0.1, "height": 0.2, "age": 0.95},
+        {"gender": 0.5, "weight": 0.8, "proportions": 0.9, "height": 0.45},
+    ]
+    shares = []
+    for values in shapes:
+        shape = body.shape_from_dict(values)
+        mesh = garment_mesh(model, body, shape, torch.as_tensor(z), resolution=resolution)
+        with torch.no_grad():
+            vertices = body.canonical(shape, model.pose_kind)[0].numpy()
+        inside = MeshDistance(vertices, body.faces).inside(mesh.vertices)
+        shares.append(float(1 - inside.mean()))
+    return shares
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--per-type", type=int, default=4)
+    parser.add_argument("--random", type=int, default=100)
+    parser.add_argument("--resolution", type=int, default=256)
+    parser.add_argument("--classes", default="upper,pants,skirt,shoes,hair")
+    args = parser.parse_args()
+    torch.set_num_threads(2)
+    body = load_body_model()
+    result = {"per_type": args.per_type, "resolution": args.resolution, "classes": {}}
+    started = time.perf_counter()
+    for cls in args.classes.split(","):
+        model = load_garment_model(cls)
+        print(f"{cls}: reconstructing held-out garments", flush=True)
+        rows = reconstruction(model, body, cls, args.per_type, args.resolution)
+        entry = {"reconstruction": summarise(rows, cls), "rows": rows}
+        print(f"{cls}: random samples", flush=True)
+        entry["random_valid"] = random_validity(model, body, args.random, min(args.resolution, 128))
+        if cls == "upper":
+            entry["pc1_sleeve_r"] = correlation(model, rows, "sleeve")
+            entry["interpolation_valid"] = interpolation_sheet(model, body, min(args.resolution, 192), os.path.join(RESULTS, "interpolation.png"))
+            entry["retargeting_outside"] = retargeting(model, body, model.latent.prototypes["tshirt"], min(args.resolution, 192))
+        if cls == "pants":
+            entry["pc1_length_r"] = correlation(model, rows, "length")
+        result["classes"][cls] = entry
+        s = entry["reconstruction"]
+        print(f"{cls}: two-way {s['mean_two_way_mm']:.2f} mm (target {s['target_mm']}), genus match {s['genus_match']:.0%}, "
+              f"random valid {entry['random_valid']:.0%}", flush=True)
+    result["seconds"] = time.perf_counter() - started
+    write_result("garment_model", result)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,89 @@
+"""bench/RESULTS.md from the JSON files the benchmark scripts wrote in bench/results/.
+
+Run: python bench/summarise.py
+"""
+import json
+import os
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+RESULTS = os.path.join(HERE, "results")
+
+
+def load(name):
+    path = os.path.join(RESULTS, f"{name}.json")
+    if not os.path.isfile(path):
+        return None
+    with open(path) as handle:
+        return json.load(handle)
+
+
+def fmt(value, digits=1, unit=""):
+    return "–" if value is None else f"{value:.{digits}f}{unit}"
+
+
+def main():
+    lines = ["# Measured numbers", "", "Written by `python bench/summarise.py` from `bench/results/*.json`; every",
+             "number comes from the script named beside it, on the machine recorded in its JSON (2 cores).", ""]
+    body = load("body")
+    if body:
+        lines += ["## Body layer (`bench/bench_body.py`)", "", "| measure | median | target |", "|---|---|---|",
+                  f"| forward + backward, batch 1 | {fmt(1000 * body['forward_backward_batch1']['median_s'])} ms | ≤ 25 ms |",
+                  f"| forward, batch 1, no grad | {fmt(1000 * body['forward_batch1_no_grad']['median_s'])} ms | |",
+                  f"| unpose 100k points | {fmt(1000 * body['unpose_100k']['median_s'])} ms | ≤ 150 ms |",
+                  f"| pose 100k points | {fmt(1000 * body['pose_100k']['median_s'])} ms | |", ""]
+    wardrobe = load("wardrobe")
+    if wardrobe:
+        lines += ["## Wardrobe (`bench/bench_wardrobe.py`)", "",
+                  f"{wardrobe['garments']} garments (all classes, 50k distance samples each) with {wardrobe['jobs']} processes: "
+                  f"**{wardrobe['garments_per_s']:.2f} garments/s** (target ≥ 2); a labelled 50k-vertex scan: "
+                  f"{fmt(wardrobe.get('scan_s_median'))} s.", ""]
+    extract = load("extract")
+    if extract:
+        lines += ["## Mesh extraction at 256³ (`bench/bench_extract.py`)", "", "| class | coarse-to-fine | evaluations | dense grid |",
+                  "|---|---|---|---|"]
+        for cls, e in extract["classes"].items():
+            dense = f"{e['dense_s']:.1f} s ({e['speedup']:.0f}× slower)" if "dense_s" in e else ""
+            lines.append(f"| {cls} | {e['median_s']:.2f} s | {e['evaluations']} | {dense} |")
+        lines.append("")
+    model = load("garment_model")
+    if model:
+        lines += ["## Garment models (`bench/bench_garment_model.py`)", "",
+                  "| class | held-out two-way distance | target | genus match | random samples valid | other |", "|---|---|---|---|---|---|"]
+        for cls, e in model["classes"].items():
+            r = e["reconstruction"]
+            other = []
+            if "pc1_sleeve_r" in e:
+                other.append(f"PC1 vs sleeve r = {e['pc1_sleeve_r']:.2f}")
+            if "pc1_length_r" in e:
+                other.append(f"PC1 vs leg length r = {e['pc1_length_r']:.2f}")
+            if "interpolation_valid" in e:
+                other.append(f"interpolation valid {e['interpolation_valid']:.0%}")
+            if "retargeting_outside" in e:
+                other.append(f"retargeting outside body {min(e['retargeting_outside']):.1%} (worst of 5)")
+            lines.append(f"| {cls} | {r['mean_two_way_mm']:.2f} mm | ≤ {r['target_mm']} mm | {fmt(100 * r['genus_match'], 0, '%')} | "
+                         f"{e['random_valid']:.0%} | {'; '.join(other)} |")
+        lines.append("")
+        for cls, e in model["classes"].items():
+            per_type = ", ".join(f"{t} {v:.2f}" for t, v in e["reconstruction"]["per_type_mm"].items())
+            lines.append(f"- {cls} per type (mm): {per_type}")
+        lines.append("")
+    fit = load("fit")
+    if fit:
+        s = fit["summary"]
+        lines += ["## Scan fitting (`bench/bench_fit.py`)", "", "| recipe | time (median) | body error | scan → garment (median per class) |",
+                  "|---|---|---|---|"]
+        for recipe in ("scan", "scan-fast"):
+            if recipe in s:
+                per = ", ".join(f"{c} {v:.1f} mm" for c, v in s[recipe]["scan_to_garment_mm_median"].items())
+                lines.append(f"| {recipe} | {s[recipe]['seconds_median']:.0f} s | {s[recipe]['body_error_mm_median']:.1f} mm | {per} |")
+        lines += ["", f"Arbitrary yaw / either up axis: {fmt(100 * s.get('robust_success', float('nan')), 0, '%')} of "
+                  f"{len(fit['robust'])} scans with body error ≤ 40 mm (target ≥ 95%).",
+                  f"Automatic segmentation: {fmt(100 * s.get('segmentation_accuracy_median', float('nan')), 0, '%')} of vertices "
+                  "labelled as in the truth (median; target ≥ 85%).", ""]
+    with open(os.path.join(HERE, "RESULTS.md"), "w") as handle:
+        handle.write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()

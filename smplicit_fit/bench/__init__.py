@@ -1,0 +1,1 @@
+"""The Sizer-style benchmark: data, baselines, metrics and the report of `smplicit-fit bench`."""

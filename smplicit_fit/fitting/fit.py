@@ -1,0 +1,266 @@
+"""fit_scan: from a scan of a dressed person to a fitted body and a separate mesh for every garment (paper
+Sec. 4.2). Data flows one way: scan -> normalised points -> body fit -> garment fit -> meshes -> Outfit."""
+import dataclasses
+import json
+import platform
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import open3d as o3d
+import torch
+from scipy.spatial import cKDTree
+from scipy.spatial.transform import Rotation
+
+from .. import __version__
+from ..body import FITTING_JOINTS, load_body_model
+from ..errors import InputError
+from ..garment_classes import CLASSES, LABELS
+from ..garments.generate import garment_mesh, pose_mesh
+from ..garments.model import load_garment_model
+from ..outfit import GarmentFit, Outfit
+from ..scans import read_scan
+from . import segment
+from .losses import BodyTerms
+from .recipe import Recipe, load_recipe
+from .stages import STAGES, GarmentSamples, joint_targets
+from .state import FitState
+from .target import ScanTarget
+
+MIN_HEIGHT, MAX_HEIGHT = 0.9, 2.6  # metres: what can be fitted as a standing person
+
+
+@dataclass
+class FitContext:
+    recipe: Recipe
+    seed: int
+    body_terms: BodyTerms
+    models: dict = field(default_factory=dict)
+    notes: list = field(default_factory=list)
+    reports: list = field(default_factory=list)
+    flip_scan: bool = False  # set by the global stage when the scan's detected up axis was upside down
+    check_samples: dict = field(default_factory=dict)  # class -> GarmentSamples for the start/end surface error
+    start_errors: dict = field(default_factory=dict)
+
+
+def read_joints(path: str) -> dict:
+    """Named 3D joints from a JSON file {"left_knee": [x, y, z], ...} in the scan file's frame."""
+    try:
+        with open(path) as handle:
+            data = json.load(handle)
+    except (OSError, json.JSONDecodeError) as error:
+        raise InputError(f"cannot read joints file {path}: {error}")
+    data = data.get("joints", data) if isinstance(data, dict) else data
+    unknown = [k for k in data if k not in FITTING_JOINTS]
+    if unknown:
+        raise InputError(f"{path}: unknown joint name(s) {', '.join(unknown[:4])}; known: {', '.join(FITTING_JOINTS)}")
+    try:
+        return {k: np.asarray(v, float).reshape(3) for k, v in data.items()}
+    except ValueError:
+        raise InputError(f"{path}: each joint must be [x, y, z]")
+
+
+def check_person(scan) -> None:
+    height = float(np.ptp(scan.points[:, 1]))
+    if not MIN_HEIGHT <= height <= MAX_HEIGHT:
+        raise InputError(
+            f"{scan.source}: {height:.2f} m tall after unit detection; a standing person is {MIN_HEIGHT}-{MAX_HEIGHT} m "
+            "(a partial scan, or wrong --units/--up?)"
+        )
+
+
+def best_prototype(model, body, state, samples: GarmentSamples) -> np.ndarray:
+    """The stored code (mean or a prototype) that explains the garment's samples best: the starting code."""
+    with torch.no_grad():
+        shape, pose = state.shape(), state.pose()
+        surface, free = samples.unpose(body, shape, pose, state.translation, model.pose_kind)
+        points = torch.cat([surface, free]).float()[None]
+        target = torch.cat([torch.zeros(len(surface)), torch.as_tensor(samples.free_distance, dtype=torch.float32)])
+        clusters = model.clusters(body, shape).float()
+        candidates = [model.latent.mean] + list(model.latent.prototypes.values())
+        costs = []
+        for z in candidates:
+            z_t = torch.as_tensor(np.asarray(z, np.float32))[None]
+            costs.append(float((model.garment_udf(points, body, shape, z_t, clusters=clusters)[0] - target).abs().mean()))
+    return np.asarray(candidates[int(np.argmin(costs))])
+
+
+def surface_error_mm(model, body, state, samples: GarmentSamples) -> float:
+    """Mean |C(P_beta(unposed q), z)| (mm) over the garment's scan points: Eq. 5's surface term."""
+    with torch.no_grad():
+        shape, pose = state.shape(), state.pose()
+        unposed = body.unpose_points(torch.as_tensor(samples.surface, dtype=body.dtype)[None], shape, pose, state.translation,
+                                     kind=model.pose_kind).float()
+        return float(1000 * model.garment_udf(unposed, body, shape.float(), state.codes[model.cls])[0].abs().mean())
+
+
+def garment_metrics(mesh_vertices, mesh_faces, scan_points) -> dict:
+    """Mean distances (mm) scan -> garment surface and garment -> scan points of its class."""
+    scene = o3d.t.geometry.RaycastingScene()
+    scene.add_triangles(o3d.core.Tensor(mesh_vertices.astype(np.float32)), o3d.core.Tensor(mesh_faces.astype(np.uint32)))
+    to_garment = scene.compute_distance(o3d.core.Tensor(scan_points.astype(np.float32))).numpy()
+    to_scan = cKDTree(scan_points).query(mesh_vertices, workers=-1)[0]
+    return {
+        "scan_to_garment_mm": float(1000 * to_garment.mean()),
+        "scan_to_garment_median_mm": float(1000 * np.median(to_garment)),
+        "garment_to_scan_mm": float(1000 * to_scan.mean()),
+        "scan_points": int(len(scan_points)),
+    }
+
+
+def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=None, joints=None, up=None, units=None,
+             seed: int = 0, body_spec: str = "anny", device: str = "cpu", progress=None, models=None) -> Outfit:
+    """Fit body and garments to a scan file (or an already read `scan`); returns the Outfit.
+
+    garments: classes to fit (default: from the labels, or found by segmenting the scan). progress: a callable
+    (stage name, iteration, iterations, loss) for display. models: class -> GarmentModel to use instead of the
+    shipped ones.
+    """
+    started = time.perf_counter()
+    torch.manual_seed(seed)
+    recipe = recipe if isinstance(recipe, Recipe) else load_recipe(recipe)
+    if scan is None:
+        scan = read_scan(scan_path, labels=labels, up=up, units=units, seed=seed)
+    check_person(scan)
+    notes = list(scan.notes)
+    body = load_body_model(body_spec)
+    target = ScanTarget.from_scan(scan, recipe.max_points, seed)
+    if len(scan.points) > recipe.max_points:
+        notes.append(f"{len(scan.points)} points: fitted on {recipe.max_points} of them (seed {seed})")
+    joint_info = None
+    if joints:
+        named = read_joints(joints) if isinstance(joints, str) else joints
+        to_canonical = np.linalg.inv(scan.to_source)
+        canonical = {k: to_canonical[:3, :3] @ v + to_canonical[:3, 3] for k, v in named.items()}
+        joint_info = joint_targets(body, canonical)
+    state = FitState.start(body)
+    context = FitContext(recipe, seed, BodyTerms(body, target, joint_info, shape_mean=body.default_shape()[0]), notes=notes)
+
+    labelled = target.labels is not None
+    if not labelled:
+        context.body_terms = BodyTerms(body, target.with_labels(np.full(len(target.points), LABELS["upper"], np.uint8)),
+                                       joint_info, shape_mean=body.default_shape()[0])
+    segmented = False
+    for stage in recipe.stages:
+        if stage.kind == "garments" and not context.models:
+            if not labelled and not segmented:
+                target = _segment(body, state, target, scan, context)
+                segmented = True
+            _choose_garments(body, state, target, context, garments, models, device)
+            if not context.models:
+                context.notes.append("no garment found to fit: body only")
+                break
+        report = STAGES[stage.kind](stage, state, target, context, progress)
+        context.reports.append(report)
+        if context.flip_scan:
+            scan, target = _turn_over(scan, target, state, context)
+
+    if context.models and not labelled:
+        refined = segment.relabel_by_models(body, state, target, target.labels, context.models)
+        target = target.with_labels(refined)
+    return _assemble(body, state, target, scan, context, recipe, seed, started)
+
+
+def _turn_over(scan, target, state, context):
+    """Rotate the scan half a turn about x so that the rest of the fit, and every output, sees it upright."""
+    half_turn = np.diag([1.0, -1.0, -1.0])
+    matrix = np.eye(4)
+    matrix[:3, :3] = half_turn
+    scan = dataclasses.replace(scan, points=scan.points @ half_turn.T,
+                               normals=None if scan.normals is None else scan.normals @ half_turn.T,
+                               to_source=scan.to_source @ np.linalg.inv(matrix))
+    turn = torch.as_tensor(half_turn, dtype=state.body.dtype)
+    with torch.no_grad():
+        rotation = Rotation.from_matrix(half_turn) * Rotation.from_rotvec(state.orientation[0].numpy())
+        state.orientation.copy_(torch.as_tensor(rotation.as_rotvec(), dtype=state.body.dtype)[None])
+        state.translation.copy_(state.translation @ turn.T)
+    terms = context.body_terms
+    joints = None if terms.joints is None else (terms.joints[0], terms.joints[1] @ turn.T)
+    context.body_terms = BodyTerms(state.body, terms.target.rotated(half_turn), joints, terms.shape_mean)
+    context.flip_scan = False
+    return scan, target.rotated(half_turn)
+
+
+def _segment(body, state, target, scan, context):
+    labels, notes = segment.segment_scan(body, state, target, colors=target.colors)
+    context.notes.append("the scan has no labels: segmented it from the fitted body (labels.npy)")
+    context.notes.extend(notes)
+    target = target.with_labels(labels)
+    context.body_terms = BodyTerms(body, target, context.body_terms.joints, context.body_terms.shape_mean)
+    return target
+
+
+def _choose_garments(body, state, target, context, garments, models, device):
+    recipe = context.recipe
+    if garments:
+        unknown = [c for c in garments if c not in CLASSES]
+        if unknown:
+            raise InputError(f"unknown garment class(es) {', '.join(unknown)}; choose from {', '.join(CLASSES)}")
+        wanted = list(garments)
+    else:
+        wanted = [c for c in CLASSES if len(target.class_points(c)) > 0]
+    chosen = []
+    for cls in wanted:
+        count = len(target.class_points(cls))
+        if count < recipe.min_garment_points:
+            if count:
+                context.notes.append(f"{cls}: only {count} labelled points (< {recipe.min_garment_points}); not fitted")
+            elif garments:
+                context.notes.append(f"{cls}: asked for, but no scan point is labelled {cls}; not fitted")
+            continue
+        chosen.append(cls)
+    for cls in chosen:
+        model = (models or {}).get(cls) or load_garment_model(cls)
+        model.check_body(body)
+        context.models[cls] = model
+    rng = np.random.default_rng([context.seed, 9])
+    codes = {}
+    context.check_samples = {}
+    for cls, model in context.models.items():
+        samples = GarmentSamples(target, cls, rng, recipe.free_space_ratio, limit=4000)
+        codes[cls] = best_prototype(model, body, state, samples)
+        context.check_samples[cls] = samples
+    state.set_codes(codes)
+    context.start_errors = {cls: surface_error_mm(m, body, state, context.check_samples[cls]) for cls, m in context.models.items()}
+
+
+def _assemble(body, state, target, scan, context, recipe, seed, started) -> Outfit:
+    to_scan = np.asarray(scan.to_source, np.float64)
+
+    def to_scan_frame(points):
+        return points @ to_scan[:3, :3].T + to_scan[:3, 3]
+
+    with torch.no_grad():
+        shape, pose = state.shape(), state.pose()
+        body_out = body.forward(shape, pose, state.translation)
+        body_posed = body_out.vertices[0].numpy().astype(np.float64)
+        body_canonical = body.canonical(shape, "t_pose")[0].numpy().astype(np.float64)
+    fits = []
+    for cls, model in context.models.items():
+        z = state.codes[cls].detach()[0]
+        canonical = garment_mesh(model, body, shape, z, resolution=recipe.resolution)
+        if len(canonical.faces) == 0:
+            context.notes.append(f"{cls}: the fitted code gives no surface; not written")
+            continue
+        posed = pose_mesh(model, body, canonical, shape, pose, state.translation)
+        class_points = target.points[target.class_points(cls)]
+        metrics = garment_metrics(posed.vertices, posed.faces, class_points)
+        metrics["surface_mm_start"] = context.start_errors[cls]
+        metrics["surface_mm_end"] = surface_error_mm(model, body, state, context.check_samples[cls])
+        fits.append(GarmentFit(cls, z.numpy().astype(np.float64).tolist(), model.cut_dim, to_scan_frame(posed.vertices), posed.faces,
+                               canonical.vertices, canonical.faces, model.pose_kind, metrics))
+    # Labels in the scan's own vertex order: the nearest fitting point's label.
+    labels = target.labels[cKDTree(target.points).query(scan.points, workers=-1)[1]] if target.labels is not None else None
+    info = {
+        "recipe": recipe.name,
+        "stages": [dict(r) for r in context.reports],
+        "notes": context.notes,
+        "seed": seed,
+        "source": str(scan.source),
+        "scan_units": scan.units,
+        "scan_up": scan.up,
+        "seconds": time.perf_counter() - started,
+        "versions": {"smplicit_fit": __version__, "torch": torch.__version__, "python": platform.python_version()},
+    }
+    return Outfit(body.name, shape[0].tolist(), pose[0].tolist(), state.translation[0].tolist(), to_scan,
+                  to_scan_frame(body_posed), body.faces, body_canonical, fits, labels, info)

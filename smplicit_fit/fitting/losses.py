@@ -1,0 +1,104 @@
+"""Loss terms of the fitting stages (paper Sec. 4.2). Every term is a mean, so recipe weights are comparable.
+
+Body terms are in cm^2 (squared distances), garment terms in mm (absolute distances), priors unitless.
+Body (clothing-aware Chamfer): skin points attract the body closely; the body must stay inside the scan
+where clothes cover it; garment points pull the body only weakly (clothes sit near, not on, the body);
+joints when given; the pose prior; a weak shape prior.
+Garments (Eq. 5): C(P_beta(unposed q), z) = d(q) for scan points of the garment (d = 0) and free-space
+samples around them; a Mahalanobis prior on z from the stored latent statistics.
+"""
+import numpy as np
+import torch
+from scipy.spatial import cKDTree
+
+from ..garment_classes import LABELS
+
+ROBUST_SCALE = 0.03  # metres: residuals beyond this count less (Geman-McClure)
+CM2 = 1e4  # m^2 -> cm^2
+
+
+def geman_mcclure(residual: torch.Tensor, scale: float = ROBUST_SCALE) -> torch.Tensor:
+    squared = residual.square()
+    return squared * scale**2 / (squared + scale**2)
+
+
+def vertex_normals(vertices: torch.Tensor, faces: torch.Tensor) -> torch.Tensor:
+    """Area-weighted unit vertex normals (V, 3) of a mesh (V, 3), differentiable."""
+    a, b, c = vertices[faces[:, 0]], vertices[faces[:, 1]], vertices[faces[:, 2]]
+    face_normals = torch.linalg.cross(b - a, c - a)
+    normals = torch.zeros_like(vertices).index_add_(0, faces.reshape(-1), face_normals.repeat_interleave(3, 0))
+    return normals / normals.norm(dim=-1, keepdim=True).clamp_min(1e-12)
+
+
+class BodyTerms:
+    """Evaluates the body terms for a state; holds the per-fit constants (labels, faces, joint targets)."""
+
+    def __init__(self, body, target, joints=None, shape_mean=None):
+        self.body = body
+        self.target = target
+        self.faces = torch.as_tensor(body.faces, dtype=torch.long)
+        labels = target.labels
+        self.skin = np.nonzero(labels == LABELS["skin"])[0] if labels is not None else np.arange(len(target.points))
+        self.clothed = np.nonzero((labels != LABELS["skin"]) & (labels != 255))[0] if labels is not None else np.zeros(0, int)
+        self.joints = joints  # (mask (J,), positions (J, 3)) or None
+        self.shape_mean = shape_mean
+        self.robust_scale = ROBUST_SCALE
+
+    def __call__(self, state, weights: dict, rng: np.random.Generator, n_points: int, robust_scale: float = ROBUST_SCALE) -> dict:
+        """Terms of the given weights (zero-weight terms are skipped). robust_scale: residuals beyond it count
+        less; early stages use a larger one so that far-away parts (a raised arm) still pull."""
+        self.robust_scale = robust_scale
+        out = state.body_output()
+        vertices = out.vertices[0]
+        terms = {}
+        need_normals = weights.get("skin", 0) > 0 or weights.get("garment_attract", 0) > 0
+        normals = vertex_normals(vertices, self.faces) if need_normals else None
+        tree = cKDTree(vertices.detach().cpu().numpy()) if need_normals or weights.get("coverage", 0) > 0 else None
+        if weights.get("skin", 0) > 0 and len(self.skin):
+            pick = self.skin[rng.integers(0, len(self.skin), min(n_points, len(self.skin)))]
+            terms["skin"] = CM2 * self._to_body(pick, vertices, normals, tree, plane=0.8)
+        if weights.get("garment_attract", 0) > 0 and len(self.clothed):
+            pick = self.clothed[rng.integers(0, len(self.clothed), min(n_points, len(self.clothed)))]
+            terms["garment_attract"] = CM2 * self._to_body(pick, vertices, normals, tree, plane=0.0)
+        if weights.get("inside", 0) > 0:
+            sample = torch.as_tensor(rng.integers(0, len(vertices), min(n_points, len(vertices))))
+            outside = self.target.signed_offsets(vertices[sample])
+            terms["inside"] = CM2 * torch.relu(outside).square().mean()
+        if weights.get("coverage", 0) > 0:
+            sample = torch.as_tensor(rng.integers(0, len(vertices), min(n_points, len(vertices))))
+            _, index = self.target.tree.query(vertices[sample].detach().cpu().numpy(), workers=-1)
+            anchor = torch.as_tensor(self.target.points[index], dtype=vertices.dtype)
+            terms["coverage"] = CM2 * geman_mcclure((vertices[sample] - anchor).norm(dim=-1), self.robust_scale).mean()
+        if weights.get("joints", 0) > 0 and self.joints is not None:
+            mask, positions = self.joints
+            terms["joints"] = CM2 * (out.joints[0][mask] - positions[mask]).square().sum(-1).mean()
+        if weights.get("pose_prior", 0) > 0:
+            terms["pose_prior"] = self.body.prior(state.pose())[0] / state.pose().shape[1]
+        if weights.get("shape_prior", 0) > 0 and self.shape_mean is not None:
+            terms["shape_prior"] = (state.shape()[0] - self.shape_mean).square().mean()
+        return terms
+
+    def _to_body(self, pick, vertices, normals, tree, plane):
+        """Robust distance of scan points to the body: a blend of point-to-plane and point-to-point."""
+        points = torch.as_tensor(self.target.points[pick], dtype=vertices.dtype)
+        _, nearest = tree.query(points.numpy(), workers=-1)
+        nearest = torch.as_tensor(nearest)
+        offset = points - vertices[nearest]
+        along = (offset * normals[nearest]).sum(-1)
+        residual = torch.sqrt(plane * along.square() + (1 - plane) * offset.square().sum(-1) + 1e-12)
+        return geman_mcclure(residual, self.robust_scale).mean()
+
+
+def weighted_sum(terms: dict, weights: dict) -> torch.Tensor:
+    total = None
+    for name, value in terms.items():
+        part = weights.get(name, 0.0) * value
+        total = part if total is None else total + part
+    return total if total is not None else torch.zeros(())
+
+
+def latent_prior(model, z: torch.Tensor) -> torch.Tensor:
+    """Squared Mahalanobis distance of z (1, Z) to the training codes, per dimension."""
+    latent = model.latent
+    offset = z[0] - torch.as_tensor(latent.mean, dtype=z.dtype)
+    return offset @ torch.as_tensor(latent.precision, dtype=z.dtype) @ offset / len(offset)

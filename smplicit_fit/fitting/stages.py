@@ -1,0 +1,235 @@
+"""The stage functions a recipe runs, one per `Stage.kind`, and the loop that drives them."""
+import time
+
+import numpy as np
+import torch
+
+from ..body import JOINT_INDEX
+from . import losses
+from .global_init import global_fit
+from .recipe import Stage, learning_rate
+
+
+class StageReport(dict):
+    """What a stage did: name, iterations run, first and final loss, per-term final values, seconds."""
+
+
+def optimise(stage: Stage, groups, evaluate, on_iteration=None) -> StageReport:
+    """Adam over parameter `groups` for the stage's iterations; evaluate() -> (loss, terms dict). Stops early
+    when the loss improves by less than `stage.tolerance` (relative) over 20 iterations."""
+    started = time.perf_counter()
+    optimizer = torch.optim.Adam(groups, lr=stage.lr)
+    history = []
+    terms = {}
+    for iteration in range(stage.iterations):
+        for group in optimizer.param_groups:
+            group["lr"] = learning_rate(stage, iteration) * group.get("factor", 1.0)
+        loss, terms = evaluate()
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+        history.append(loss.item())
+        if on_iteration:
+            on_iteration(iteration + 1, history[-1])
+        if stage.tolerance > 0 and iteration >= 40:
+            before = np.mean(history[-40:-20])
+            after = np.mean(history[-20:])
+            if before - after < stage.tolerance * abs(before):
+                break
+    return StageReport(
+        name=stage.name,
+        kind=stage.kind,
+        iterations=len(history),
+        first_loss=history[0] if history else None,
+        final_loss=float(np.mean(history[-5:])) if history else None,
+        terms={k: float(v.detach()) if torch.is_tensor(v) else float(v) for k, v in terms.items()},
+        seconds=time.perf_counter() - started,
+    )
+
+
+def run_global(stage: Stage, state, target, context, progress=None) -> StageReport:
+    started = time.perf_counter()
+    fit = global_fit(state.body, target.points, starts=stage.starts, evaluations=stage.evaluations, seed=context.seed)
+    with torch.no_grad():
+        shape = torch.as_tensor(fit.shape, dtype=state.body.dtype)[None]
+        state.shape_raw.copy_(torch.logit(shape.clamp(0.02, 0.98)) if state.bounded else shape)
+        state.body_pose.copy_(torch.as_tensor(fit.pose, dtype=state.body.dtype)[None, 1:])
+        state.orientation.copy_(torch.as_tensor(fit.orientation, dtype=state.body.dtype)[None])
+        state.translation.copy_(torch.as_tensor(fit.translation, dtype=state.body.dtype)[None])
+    if fit.flipped:
+        context.notes.append("the scan's up axis was upside down; the fit turned it over")
+        context.flip_scan = True
+    if progress:
+        progress(stage.name, 1, 1, fit.cost)
+    return StageReport(name=stage.name, kind="global", iterations=fit.evaluations, first_loss=None,
+                       final_loss=fit.cost, terms={"chamfer": fit.cost}, seconds=time.perf_counter() - started)
+
+
+def run_body(stage: Stage, state, target, context, progress=None) -> StageReport:
+    state.free(stage.free)
+    groups = state.param_groups(stage.free, stage.lr)
+    terms_of = context.body_terms
+    rng = np.random.default_rng([context.seed, 7, len(context.reports)])
+
+    def evaluate():
+        terms = terms_of(state, stage.weights, rng, stage.points, stage.robust_scale)
+        return losses.weighted_sum(terms, stage.weights), terms
+
+    report = optimise(stage, groups, evaluate, lambda i, l: progress and progress(stage.name, i, stage.iterations, l))
+    state.free(())
+    return report
+
+
+def mirror_pose(pose: torch.Tensor) -> torch.Tensor:
+    """The pose (B, J, 3) of the mirror image across the body's mid-plane: left and right joints swap and each
+    axis-angle (rx, ry, rz) becomes (rx, -ry, -rz)."""
+    from ..body import FITTING_JOINTS
+
+    partner = [FITTING_JOINTS.index(n.replace("left_", "right_") if n.startswith("left_") else n.replace("right_", "left_"))
+               for n in FITTING_JOINTS]
+    sign = torch.tensor([1.0, -1.0, -1.0], dtype=pose.dtype)
+    return pose[:, partner] * sign
+
+
+def run_body_hypotheses(stage: Stage, state, target, context, progress=None) -> StageReport:
+    """The body stage from the placement found and from it turned round about the vertical (front and back of
+    a person are easy to confuse from a placement alone); the state keeps the better of the two."""
+    if stage.hypotheses < 2:
+        return run_body(stage, state, target, context, progress)
+    from scipy.spatial.transform import Rotation
+
+    start = state.copy()
+    first = run_body(stage, state, target, context, progress)
+    first_state = state.copy()
+    state.restore(start)
+    with torch.no_grad():
+        # Turn about the vertical through the body's pelvis: R' = R_y(pi) R, t' = R_y(pi)(t - c) + c.
+        pelvis = state.body_output().joints[0, 0]
+        turn = Rotation.from_rotvec([0.0, np.pi, 0.0])
+        rotation = turn * Rotation.from_rotvec(state.orientation[0].numpy())
+        state.orientation.copy_(torch.as_tensor(rotation.as_rotvec(), dtype=state.orientation.dtype)[None])
+        half = torch.as_tensor(turn.as_matrix(), dtype=state.translation.dtype)
+        state.translation.copy_(((state.translation[0] - pelvis) @ half.T + pelvis)[None])
+        # Seen from behind, the arm raised on one side is the other arm: mirror the pose too.
+        state.body_pose.copy_(mirror_pose(state.pose())[:, 1:])
+    second = run_body(stage, state, target, context, progress)
+    if first["final_loss"] <= second["final_loss"]:
+        state.restore(first_state)
+        first["turned_round"] = False
+        first["other_final_loss"] = second["final_loss"]
+        return first
+    second["turned_round"] = True
+    second["other_final_loss"] = first["final_loss"]
+    context.notes.append("the person faces the other way than the placement first guessed; kept the turned fit")
+    return second
+
+
+class GarmentSamples:
+    """Per garment: scan points of its class (d = 0) and free-space samples (d from the scan), drawn once."""
+
+    def __init__(self, target, cls, rng, ratio, limit=30000):
+        surface = target.class_points(cls)
+        if len(surface) > limit:
+            surface = surface[rng.choice(len(surface), limit, replace=False)]
+        self.surface = target.points[surface]
+        self.free, self.free_distance = target.free_space_samples(cls, int(len(self.surface) * ratio) + 1, rng)
+        self.unposed_surface = None
+        self.unposed_free = None
+
+    def unpose(self, body, shape, pose, translation, kind):
+        points = np.concatenate([self.surface, self.free])
+        unposed = body.unpose_points(torch.as_tensor(points, dtype=body.dtype)[None], shape, pose, translation, kind=kind)[0]
+        return unposed[: len(self.surface)], unposed[len(self.surface) :]
+
+
+def run_garments(stage: Stage, state, target, context, progress=None) -> StageReport:
+    """Eq. 5 for all garments jointly; the body is re-unposed every iteration only if it is free."""
+    body = state.body
+    state.free(stage.free)
+    groups = state.param_groups(stage.free, stage.lr)
+    body_free = any(name in stage.free for name in ("orientation", "translation", "shape", "pose"))
+    rng = np.random.default_rng([context.seed, 8, len(context.reports)])
+    samples = {}
+    for cls, model in context.models.items():
+        samples[cls] = GarmentSamples(target, cls, rng, context.recipe.free_space_ratio)
+    if not body_free:
+        with torch.no_grad():
+            shape, pose = state.shape(), state.pose()
+            for cls, model in context.models.items():
+                surface, free = samples[cls].unpose(body, shape, pose, state.translation, model.pose_kind)
+                samples[cls].unposed_surface, samples[cls].unposed_free = surface.float(), free.float()
+            clusters = {cls: model.clusters(body, shape).float() for cls, model in context.models.items()}
+    per_garment = max(100, stage.points)
+    skin_terms = {k: v for k, v in stage.weights.items() if k in ("skin", "inside")}
+
+    by_kind = {}
+    for cls, model in context.models.items():
+        by_kind.setdefault(model.pose_kind, []).append(cls)
+
+    def draw():
+        """Indices of this iteration's surface and free-space samples, per garment."""
+        picks = {}
+        for cls, s in samples.items():
+            picks[cls] = (rng.integers(0, len(s.surface), min(per_garment, len(s.surface))),
+                          rng.integers(0, max(1, len(s.free)), min(per_garment, max(1, len(s.free)))))
+        return picks
+
+    def canonical_points(picks, shape, pose):
+        """Per garment (surface, free) points in its canonical pose: unposed now if the body is free (one
+        unposing per canonical pose for all its garments), else taken from the stage's unposed samples."""
+        out = {}
+        if not body_free:
+            for cls, (ps, pf) in picks.items():
+                out[cls] = (samples[cls].unposed_surface[torch.as_tensor(ps)], samples[cls].unposed_free[torch.as_tensor(pf)])
+            return out
+        for kind, classes in by_kind.items():
+            chunks = []
+            for cls in classes:
+                ps, pf = picks[cls]
+                chunks += [samples[cls].surface[ps], samples[cls].free[pf]]
+            points = torch.as_tensor(np.concatenate(chunks), dtype=body.dtype)[None]
+            unposed = body.unpose_points(points, shape, pose, state.translation, kind=kind)[0].float()
+            start = 0
+            for cls in classes:
+                ns, nf = (len(p) for p in picks[cls])
+                out[cls] = (unposed[start : start + ns], unposed[start + ns : start + ns + nf])
+                start += ns + nf
+        return out
+
+    def evaluate():
+        terms = {"surface": 0.0, "free_space": 0.0, "latent": 0.0}
+        shape, pose = state.shape(), state.pose()
+        picks = draw()
+        points_of = canonical_points(picks, shape, pose)
+        for cls, model in context.models.items():
+            surface, free = points_of[cls]
+            z = state.codes[cls]
+            points = torch.cat([surface, free])[None]
+            predicted = model.garment_udf(points, body, shape.float(), z, clusters=None if body_free else clusters[cls])[0]
+            target_free = torch.as_tensor(samples[cls].free_distance[picks[cls][1]], dtype=torch.float32)
+            # In millimetres, so that recipe weights read naturally.
+            terms["surface"] = terms["surface"] + 1000 * predicted[: len(surface)].abs().mean() / len(context.models)
+            terms["free_space"] = terms["free_space"] + 1000 * (predicted[len(surface) :] - target_free).abs().mean() / len(context.models)
+            terms["latent"] = terms["latent"] + losses.latent_prior(model, z) / len(context.models)
+        if body_free:
+            terms["pose_prior"] = body.prior(pose)[0] / pose.shape[1]
+            if skin_terms:
+                terms.update(context.body_terms(state, skin_terms, rng, 2000))
+        return losses.weighted_sum(terms, stage.weights), terms
+
+    report = optimise(stage, groups, evaluate, lambda i, l: progress and progress(stage.name, i, stage.iterations, l))
+    state.free(())
+    return report
+
+
+STAGES = {"global": run_global, "body": run_body_hypotheses, "garments": run_garments}
+
+
+def joint_targets(body, joints: dict):
+    """(mask (J,), positions (J, 3)) from named joints; unknown names are an error for the caller."""
+    mask = torch.zeros(len(body.joint_names), dtype=torch.bool)
+    positions = torch.zeros(len(body.joint_names), 3, dtype=body.dtype)
+    for name, xyz in joints.items():
+        mask[JOINT_INDEX[name]] = True
+        positions[JOINT_INDEX[name]] = torch.as_tensor(xyz, dtype=body.dtype)
+    return mask, positions

@@ -1,0 +1,106 @@
+"""The scan as a fitting target: subsampled points with normals and labels, nearest-point queries, and the
+free-space samples with their distances that garment stages use (paper Eq. 5)."""
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+import trimesh
+from scipy.spatial import cKDTree
+
+from ..garment_classes import CLASSES, D_MAX, LABELS
+
+
+@dataclass
+class ScanTarget:
+    points: np.ndarray  # (N, 3) canonical frame, metres
+    normals: np.ndarray  # (N, 3) unit, outwards
+    labels: np.ndarray | None  # (N,) uint8 or None
+    tree: cKDTree
+    colors: np.ndarray | None = None  # (N, 3) uint8 when the scan has colours
+    class_trees: dict = field(default_factory=dict)
+
+    @classmethod
+    def from_scan(cls, scan, max_points: int, seed: int = 0) -> "ScanTarget":
+        points = np.asarray(scan.points, np.float64)
+        normals = scan.normals
+        if normals is None or not np.isfinite(normals).all() or np.allclose(normals, 0):
+            normals = estimate_normals(points)
+        colors = scan.colors
+        if scan.faces is not None and len(scan.faces) and len(points) > max_points:
+            # Area-uniform samples of a mesh keep its surface evenly covered, unlike a vertex subset.
+            mesh = trimesh.Trimesh(points, scan.faces, process=False)
+            sampled, face = trimesh.sample.sample_surface(mesh, max_points, seed=seed)
+            keep = mesh.faces[face][:, 0]  # attributes from a corner of the sampled face
+            normals = mesh.face_normals[face]
+            points = sampled
+        elif len(points) > max_points:
+            keep = np.sort(np.random.default_rng(seed).choice(len(points), max_points, replace=False))
+            points, normals = points[keep], normals[keep]
+        else:
+            keep = slice(None)
+        labels = scan.labels[keep] if scan.labels is not None else None
+        colors = colors[keep] if colors is not None else None
+        return cls(points.astype(np.float64), _unit(normals), labels, cKDTree(points), colors)
+
+    def with_labels(self, labels: np.ndarray) -> "ScanTarget":
+        return ScanTarget(self.points, self.normals, labels, self.tree, self.colors)
+
+    def rotated(self, rotation: np.ndarray) -> "ScanTarget":
+        points = self.points @ rotation.T
+        return ScanTarget(points, self.normals @ rotation.T, self.labels, cKDTree(points), self.colors)
+
+    def class_points(self, cls: str) -> np.ndarray:
+        if self.labels is None:
+            return np.zeros(0, dtype=np.int64)
+        return np.nonzero(self.labels == LABELS[cls])[0]
+
+    def classes_present(self, minimum: int) -> list:
+        return [c for c in CLASSES if len(self.class_points(c)) >= minimum]
+
+    def class_tree(self, cls: str) -> cKDTree:
+        if cls not in self.class_trees:
+            self.class_trees[cls] = cKDTree(self.points[self.class_points(cls)])
+        return self.class_trees[cls]
+
+    def signed_offsets(self, query: torch.Tensor) -> torch.Tensor:
+        """Signed distance (N,) of query points (N, 3) to the scan's tangent plane at their nearest scan
+        point: positive outside the scan. Differentiable in the queries."""
+        _, index = self.tree.query(query.detach().cpu().numpy(), workers=-1)
+        anchor = torch.as_tensor(self.points[index], dtype=query.dtype)
+        normal = torch.as_tensor(self.normals[index], dtype=query.dtype)
+        return ((query - anchor) * normal).sum(-1)
+
+    def free_space_samples(self, cls: str, count: int, rng: np.random.Generator, sigmas=(0.01, 0.03)):
+        """Points near the class's scan surface with their distance to it, clipped at the class's d_max.
+
+        The distance is to the scan points of that class only: the garment is what the scanner saw of it."""
+        index = self.class_points(cls)
+        if len(index) == 0:
+            return np.zeros((0, 3)), np.zeros(0)
+        scale = D_MAX[cls] / 0.1
+        base = self.points[index[rng.integers(0, len(index), count)]]
+        sigma = np.where(rng.random(count) < 0.5, sigmas[0], sigmas[1]) * scale
+        samples = base + rng.normal(size=(count, 3)) * sigma[:, None]
+        distance, _ = self.class_tree(cls).query(samples, workers=-1)
+        return samples, np.minimum(distance, D_MAX[cls])
+
+
+def estimate_normals(points: np.ndarray) -> np.ndarray:
+    """Normals of a point cloud (open3d), oriented away from its centroid axis (a standing person)."""
+    import open3d as o3d
+
+    cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points))
+    cloud.estimate_normals(o3d.geometry.KDTreeSearchParamKNN(knn=20))
+    normals = np.asarray(cloud.normals)
+    axis = points.mean(0)
+    outward = points - axis
+    outward[:, 1] = 0.0
+    flip = (normals * outward).sum(1) < 0
+    normals[flip] *= -1
+    return normals
+
+
+def _unit(vectors):
+    vectors = np.asarray(vectors, np.float64)
+    norm = np.linalg.norm(vectors, axis=1, keepdims=True)
+    return vectors / np.where(norm > 0, norm, 1.0)

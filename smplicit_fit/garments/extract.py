@@ -1,0 +1,110 @@
+"""Meshes from unsigned distance fields: coarse-to-fine evaluation, marching cubes at t_d, light smoothing.
+
+Only cells that can hold the iso-surface are refined: every point of a cell of size v lies within
+v * sqrt(3) / 2 of one of its corners, so where the smallest corner value exceeds t_d + L v sqrt(3) / 2
+the field cannot reach t_d inside (distance fields change at most 1 per metre, L = 1; the learned one is
+given some slack). So a 256^3-effective grid costs a few hundred thousand evaluations.
+Marching cubes of an unsigned field at t_d > 0 gives a thin closed shell around the garment (paper Sec. 3.4).
+"""
+from dataclasses import dataclass
+
+import numpy as np
+import trimesh
+from skimage import measure
+
+CORNERS = np.array([[i, j, k] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
+
+
+@dataclass
+class ExtractedMesh:
+    vertices: np.ndarray  # (V, 3)
+    faces: np.ndarray  # (F, 3)
+    evaluations: int  # field evaluations used
+    voxel: float  # finest cell size, metres
+    components: int  # connected pieces before dropping small ones
+
+
+def _evaluate(field, points, chunk):
+    out = np.empty(len(points), dtype=np.float32)
+    for start in range(0, len(points), chunk):
+        out[start : start + chunk] = field(points[start : start + chunk])
+    return out
+
+
+def extract_mesh(field, lo, hi, threshold, resolution=256, coarse=16, lipschitz=1.2, chunk=131072,
+                 smooth_iterations=3, keep_fraction=0.1) -> ExtractedMesh:
+    """Iso-surface at `threshold` of `field` (points (N, 3) float32 numpy -> distances (N,)) in box [lo, hi].
+
+    `resolution` cells span the box's longest side (cubic cells); the search starts at `coarse` cells.
+    Components smaller than `keep_fraction` of the largest are dropped.
+    """
+    lo = np.asarray(lo, np.float64)
+    hi = np.asarray(hi, np.float64)
+    levels = int(round(np.log2(resolution / coarse)))
+    voxel = float((hi - lo).max() / (coarse * 2**levels))
+    final_shape = np.ceil((hi - lo) / voxel).astype(int)  # cells per axis at the finest level
+    # Coarsest level: every cell.
+    step = 2**levels
+    cells = np.stack(np.meshgrid(*[np.arange(int(np.ceil(final_shape[k] / step))) for k in range(3)], indexing="ij"), -1).reshape(-1, 3)
+    known_keys = np.empty(0, np.int64)  # sorted linear indices of evaluated finest-grid corners
+    known_values = np.empty(0, np.float32)
+    evaluations = 0
+    for level in range(levels + 1):
+        step = 2 ** (levels - level)  # finest-grid units per cell at this level
+        corners = (cells[:, None, :] + CORNERS[None]) * step  # (M, 8, 3) finest-grid coordinates
+        key = np.ravel_multi_index(corners.reshape(-1, 3).T, final_shape + 1, mode="clip")
+        unique, inverse = np.unique(key, return_inverse=True)
+        pos = np.minimum(np.searchsorted(known_keys, unique), max(len(known_keys) - 1, 0))
+        found = (known_keys[pos] == unique) if len(known_keys) else np.zeros(len(unique), bool)
+        if not found.all():
+            new_keys = unique[~found]
+            coords = np.stack(np.unravel_index(new_keys, final_shape + 1), -1)
+            new_values = _evaluate(field, (lo + coords * voxel).astype(np.float32), chunk)
+            evaluations += len(new_keys)
+            known_keys = np.concatenate([known_keys, new_keys])
+            known_values = np.concatenate([known_values, new_values])
+            order = np.argsort(known_keys, kind="stable")
+            known_keys, known_values = known_keys[order], known_values[order]
+        corner_values = known_values[np.searchsorted(known_keys, unique)][inverse].reshape(-1, 8)
+        reach = lipschitz * step * voxel * np.sqrt(3) / 2
+        active = corner_values.min(1) < threshold + reach
+        cells = cells[active]
+        if level < levels:
+            cells = (cells[:, None, :] * 2 + CORNERS[None]).reshape(-1, 3)
+            cells = cells[np.all(cells < final_shape, axis=1)]
+    if len(cells) == 0:
+        return ExtractedMesh(np.zeros((0, 3)), np.zeros((0, 3), np.int64), evaluations, voxel, 0)
+    # Dense volume over the active cells' bounding box; unknown samples are far from the surface.
+    cmin = cells.min(0)
+    cmax = cells.max(0) + 2
+    volume = np.full(tuple(cmax - cmin), threshold + 1.0, dtype=np.float32)
+    vals = known_values
+    coords = np.stack(np.unravel_index(known_keys, final_shape + 1), -1)
+    inside = np.all((coords >= cmin) & (coords < cmax), axis=1)
+    c = coords[inside] - cmin
+    volume[c[:, 0], c[:, 1], c[:, 2]] = vals[inside]
+    if not (volume.min() < threshold):
+        return ExtractedMesh(np.zeros((0, 3)), np.zeros((0, 3), np.int64), evaluations, voxel, 0)
+    verts, faces, _, _ = measure.marching_cubes(volume, level=threshold, spacing=(voxel,) * 3, allow_degenerate=False)
+    verts = verts + lo + cmin * voxel
+    mesh = trimesh.Trimesh(verts, faces, process=False)
+    pieces = mesh.split(only_watertight=False)
+    sizes = np.array([len(p.faces) for p in pieces])
+    kept = [p for p, s in zip(pieces, sizes) if s >= keep_fraction * sizes.max()]
+    mesh = trimesh.util.concatenate(kept) if len(kept) > 1 else kept[0]
+    if smooth_iterations:
+        trimesh.smoothing.filter_taubin(mesh, iterations=smooth_iterations)
+    return ExtractedMesh(np.asarray(mesh.vertices), np.asarray(mesh.faces), evaluations, voxel, len(pieces))
+
+
+def dense_extract(field, lo, hi, threshold, resolution=256, chunk=131072):
+    """The same iso-surface from the full dense grid: the baseline extraction is measured against."""
+    lo = np.asarray(lo, np.float64)
+    hi = np.asarray(hi, np.float64)
+    voxel = float((hi - lo).max() / resolution)
+    shape = np.ceil((hi - lo) / voxel).astype(int) + 1
+    axes = [lo[k] + voxel * np.arange(shape[k]) for k in range(3)]
+    points = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3).astype(np.float32)
+    volume = _evaluate(field, points, chunk).reshape(tuple(shape))
+    verts, faces, _, _ = measure.marching_cubes(volume, level=threshold, spacing=(voxel,) * 3)
+    return ExtractedMesh(verts + lo, faces, len(points), voxel, 0)

@@ -1,0 +1,88 @@
+"""From a latent code to garment meshes: canonical extraction on a body, mirroring, posing (paper Sec. 3.4-3.5)."""
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from .extract import extract_mesh
+from .model import GarmentModel
+
+
+@dataclass
+class GarmentMesh:
+    cls: str
+    vertices: np.ndarray  # (V, 3) canonical frame of the class's canonical pose (or posed, after pose_mesh)
+    faces: np.ndarray
+    evaluations: int = 0
+    components: int = 0
+
+
+def udf_function(model: GarmentModel, body, shape: torch.Tensor, z: torch.Tensor, bf16: bool = True):
+    """A numpy field (N, 3) -> (N,) for extraction; the body's cluster bias is computed once."""
+    with torch.no_grad():
+        bias = model.decoder.body_bias(model.clusters(body, shape).float())
+        z = torch.as_tensor(z, dtype=torch.float32).reshape(1, -1)
+        z_cut, z_style = z[:, : model.cut_dim], z[:, model.cut_dim :]
+
+    def field(points: np.ndarray) -> np.ndarray:
+        with torch.no_grad(), torch.autocast("cpu", dtype=torch.bfloat16, enabled=bf16):
+            out = model.decoder(torch.as_tensor(points)[None], bias, z_cut, z_style)
+        return out[0].float().numpy()
+
+    return field
+
+
+def tighten_shell(model: GarmentModel, body, shape, z, vertices: np.ndarray, level: float, steps: int = 2,
+                  chunk: int = 65536, max_step: float | None = None) -> np.ndarray:
+    """Move shell vertices along the field's gradient onto the `level` set (a Newton step on the distance):
+    the shell marching cubes finds at t_d sits t_d off the garment; this brings both sides closer."""
+    with torch.no_grad():
+        bias = model.decoder.body_bias(model.clusters(body, shape).float())
+    z = torch.as_tensor(z, dtype=torch.float32).reshape(1, -1)
+    z_cut, z_style = z[:, : model.cut_dim], z[:, model.cut_dim :]
+    out = np.array(vertices, dtype=np.float32)
+    for _ in range(steps):
+        for start in range(0, len(out), chunk):
+            points = torch.as_tensor(out[start : start + chunk])[None].requires_grad_(True)
+            value = model.decoder(points, bias, z_cut, z_style)
+            (gradient,) = torch.autograd.grad(value.sum(), points)
+            gradient = gradient[0]
+            step = ((value[0] - level) / gradient.square().sum(-1).clamp_min(0.25))[:, None] * gradient
+            # Never more than half the shell's thickness at once.
+            limit = max_step if max_step is not None else 0.5 * model.threshold
+            step = step.clamp(-limit, limit)
+            out[start : start + chunk] -= step.detach().numpy()
+    return out.astype(np.float64)
+
+
+def mirror_x(vertices: np.ndarray, faces: np.ndarray):
+    """Mirror image across the body's mid-plane (x -> -x), with faces re-oriented."""
+    return vertices * np.array([-1.0, 1.0, 1.0]), faces[:, ::-1].copy()
+
+
+def garment_mesh(model: GarmentModel, body, shape: torch.Tensor, z, resolution: int = 256, bf16: bool = True,
+                 tighten: bool = True) -> GarmentMesh:
+    """The canonical garment mesh for code z on the shaped body; shoes come as a left and a mirrored right.
+
+    The shell is extracted at max(t_d, 0.8 voxel), so that grid samples always fall inside it and it has no
+    holes at coarse resolutions; tighten then moves its vertices onto the t_d / 3 level (`tighten_shell`),
+    close to the garment."""
+    lo, hi = model.box(body, shape)
+    level = max(model.threshold, 0.8 * float((hi - lo).max()) / resolution)
+    extracted = extract_mesh(udf_function(model, body, shape, z, bf16), lo, hi, level, resolution=resolution)
+    vertices, faces = extracted.vertices, extracted.faces
+    if tighten and len(vertices):
+        vertices = tighten_shell(model, body, shape, z, vertices, model.threshold / 3, max_step=0.5 * level)
+    if model.cls == "shoes" and len(faces):
+        right_v, right_f = mirror_x(vertices, faces)
+        faces = np.concatenate([faces, right_f + len(vertices)])
+        vertices = np.concatenate([vertices, right_v])
+    return GarmentMesh(model.cls, vertices, faces, extracted.evaluations, extracted.components)
+
+
+def pose_mesh(model: GarmentModel, body, mesh: GarmentMesh, shape, pose, transl=None) -> GarmentMesh:
+    """Each garment vertex follows the skinning of its nearest body vertex in the class's canonical pose."""
+    with torch.no_grad():
+        points = torch.as_tensor(mesh.vertices, dtype=body.dtype)[None]
+        posed = body.pose_points(points, shape, pose, transl, kind=model.pose_kind)[0].numpy()
+    return GarmentMesh(mesh.cls, posed.astype(np.float64), mesh.faces, mesh.evaluations, mesh.components)

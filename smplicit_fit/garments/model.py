@@ -1,0 +1,171 @@
+"""A trained garment model of one class: decoder, body encoding, latent space; loading and saving.
+
+The file (`<class>.pt`, a torch archive of tensors and plain values) holds the decoder weights, the
+cluster vertex indices and canonical pose of the body encoding, the extraction box margins, the latent
+statistics (mean, covariance, PCA of z and of z_cut), named prototypes, and the training config and
+seed that made it.
+"""
+import functools
+import os
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+
+from ..errors import InputError
+from ..garment_classes import CANONICAL_POSE, CLASSES, D_MAX
+from .network import GarmentDecoder
+
+WEIGHTS_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "weights")
+LATENT_DIMS = {"upper": (6, 12), "pants": (6, 12), "skirt": (6, 12), "shoes": (2, 2), "hair": (6, 12)}
+CLUSTERS = {"upper": 500, "pants": 500, "skirt": 500, "shoes": 100, "hair": 500}
+
+
+@dataclass
+class LatentSpace:
+    """Statistics of the training codes z = [z_cut, z_style]: what random samples and edits are drawn from."""
+
+    mean: np.ndarray  # (Z,)
+    covariance: np.ndarray  # (Z, Z)
+    components: np.ndarray  # (Z, Z) PCA directions of z, rows, by decreasing variance
+    variances: np.ndarray  # (Z,)
+    cut_components: np.ndarray  # (C, C) PCA directions of z_cut alone
+    cut_variances: np.ndarray
+    prototypes: dict = field(default_factory=dict)  # name -> (Z,) mean code of that training type
+
+    def to_dict(self):
+        return {k: (v.tolist() if isinstance(v, np.ndarray) else {n: list(map(float, z)) for n, z in v.items()}) for k, v in vars(self).items()}
+
+    @classmethod
+    def from_dict(cls, data):
+        arrays = {k: np.asarray(v, dtype=np.float64) for k, v in data.items() if k != "prototypes"}
+        return cls(**arrays, prototypes={n: np.asarray(z, dtype=np.float64) for n, z in data.get("prototypes", {}).items()})
+
+    @classmethod
+    def fit(cls, codes: np.ndarray, cut_dim: int, types=None):
+        mean = codes.mean(0)
+        covariance = np.cov(codes.T) + 1e-8 * np.eye(codes.shape[1])
+        variances, vectors = np.linalg.eigh(covariance)
+        order = np.argsort(variances)[::-1]
+        cut_cov = np.atleast_2d(np.cov(codes[:, :cut_dim].T))
+        cut_var, cut_vec = np.linalg.eigh(cut_cov)
+        cut_order = np.argsort(cut_var)[::-1]
+        prototypes = {}
+        if types is not None:
+            for name in sorted(set(types)):
+                prototypes[name] = codes[np.asarray(types) == name].mean(0)
+        return cls(mean, covariance, vectors[:, order].T, variances[order], cut_vec[:, cut_order].T, cut_var[cut_order], prototypes)
+
+    @functools.cached_property
+    def precision(self) -> np.ndarray:
+        """Inverse covariance, for Mahalanobis priors on codes."""
+        return np.linalg.inv(self.covariance)
+
+    def sample(self, rng: np.random.Generator, count: int = 1, scale: float = 1.0) -> np.ndarray:
+        return rng.multivariate_normal(self.mean, self.covariance * scale**2, size=count)
+
+
+class GarmentModel(torch.nn.Module):
+    """C(P_beta(p), z) for one class, with everything needed to use it on any body of its body model."""
+
+    def __init__(self, cls: str, cluster_indices, box_margin_lo, box_margin_hi, body_model: str = "anny", config=None):
+        super().__init__()
+        cut_dim, style_dim = LATENT_DIMS[cls]
+        self.cls = cls
+        self.pose_kind = CANONICAL_POSE[cls]
+        self.d_max = D_MAX[cls]
+        self.cut_dim, self.style_dim = cut_dim, style_dim
+        self.body_model = body_model
+        self.register_buffer("cluster_indices", torch.as_tensor(np.asarray(cluster_indices), dtype=torch.long))
+        self.decoder = GarmentDecoder(len(cluster_indices), cut_dim, style_dim)
+        self.box_margin_lo = np.asarray(box_margin_lo, dtype=np.float64)
+        self.box_margin_hi = np.asarray(box_margin_hi, dtype=np.float64)
+        self.latent: LatentSpace | None = None
+        self.config = dict(config or {})
+        self.threshold = 0.002 if cls != "shoes" else 0.001  # t_d, metres
+
+    @property
+    def z_dim(self) -> int:
+        return self.cut_dim + self.style_dim
+
+    # --- the body-relative encoding ----------------------------------------------------------------------------
+    def clusters(self, body, shape: torch.Tensor) -> torch.Tensor:
+        """Cluster vertices (B, K, 3) of the shaped body in this class's canonical pose; differentiable in shape."""
+        return body.canonical(shape, self.pose_kind)[:, self.cluster_indices]
+
+    def check_body(self, body) -> None:
+        if body.name != self.body_model and not (self.body_model == "anny" and body.name == "anny"):
+            raise InputError(
+                f"the {self.cls} garment model was trained on the {self.body_model!r} body, not {body.name!r}; "
+                f"train one for it with `smplicit-fit train {self.cls} --body ...`"
+            )
+
+    def box(self, body, shape: torch.Tensor):
+        """Extraction box (lo, hi) of this class on the given body (canonical frame, metres)."""
+        with torch.no_grad():
+            clusters = self.clusters(body, shape)[0].cpu().numpy()
+        return clusters.min(0) - self.box_margin_lo, clusters.max(0) + self.box_margin_hi
+
+    def garment_udf(self, points, body, shape, z, clusters=None):
+        """Unsigned distance (B, N) in metres at canonical points (B, N, 3) for codes z (B, Z).
+
+        Differentiable in points, z and the body shape (through the cluster vertices); pass precomputed
+        `clusters` to skip re-posing the body."""
+        if clusters is None:
+            clusters = self.clusters(body, shape)
+        bias = self.decoder.body_bias(clusters.to(points.dtype))
+        return self.decoder(points, bias, z[:, : self.cut_dim], z[:, self.cut_dim :])
+
+    # --- files ---------------------------------------------------------------------------------------------------
+    def save(self, path: str) -> None:
+        record = {
+            "format": 1,
+            "class": self.cls,
+            "body_model": self.body_model,
+            "cluster_indices": self.cluster_indices.cpu(),
+            "box_margin_lo": self.box_margin_lo.tolist(),
+            "box_margin_hi": self.box_margin_hi.tolist(),
+            "threshold": self.threshold,
+            "decoder": {k: v.detach().cpu().float() for k, v in self.decoder.state_dict().items()},
+            "latent": self.latent.to_dict() if self.latent is not None else None,
+            "config": self.config,
+        }
+        tmp = path + ".partial"
+        torch.save(record, tmp)
+        os.replace(tmp, path)
+
+    @classmethod
+    def load(cls, path: str) -> "GarmentModel":
+        if not os.path.isfile(path):
+            raise InputError(f"garment model file not found: {path}")
+        try:
+            record = torch.load(path, map_location="cpu", weights_only=True)
+        except Exception as error:  # a torch archive that does not load is a user file problem
+            raise InputError(f"cannot read garment model {path}: {error}")
+        model = cls(
+            record["class"], record["cluster_indices"].numpy(), record["box_margin_lo"], record["box_margin_hi"],
+            record.get("body_model", "anny"), record.get("config"),
+        )
+        model.decoder.load_state_dict(record["decoder"])
+        model.threshold = float(record.get("threshold", model.threshold))
+        if record.get("latent"):
+            model.latent = LatentSpace.from_dict(record["latent"])
+        model.eval()
+        return model
+
+
+def shipped_model_path(cls: str) -> str:
+    return os.path.join(WEIGHTS_DIR, f"{cls}.pt")
+
+
+def load_garment_model(cls: str, path: str | None = None) -> GarmentModel:
+    """The shipped model of a class (or one from `path`)."""
+    if cls not in CLASSES:
+        raise InputError(f"unknown garment class {cls!r}; expected one of {', '.join(CLASSES)}")
+    path = path or shipped_model_path(cls)
+    if not os.path.isfile(path):
+        raise InputError(f"no trained {cls} model at {path}; train one with `smplicit-fit train {cls} --out DIR`")
+    model = GarmentModel.load(path)
+    if model.cls != cls:
+        raise InputError(f"{path} holds a {model.cls} model, not {cls}")
+    return model

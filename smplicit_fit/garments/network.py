@@ -1,0 +1,68 @@
+"""The SMPLicit-core decoder C(P_beta(p), z_cut, z_style) -> unsigned distance, and the cut encoder f(U).
+
+Architecture as in the original release (weight-normalised linear layers, ReLU): z_style -> 128 -> 128;
+point encoding (3K) -> 128 -> 256; z_cut concatenated raw; trunk (128 + 256 + |z_cut|) -> 312 -> 312 ->
+256 -> 128 -> 1. The point branch's first layer acts linearly on the K offsets p - v_k, so it equals
+A p + c(beta) with A the sum of its 3-column blocks and c(beta) = b - sum_k W_k v_k(beta): c is computed
+once per body and each point costs a 3-wide product however large K is (exactly, not approximately).
+"""
+import torch
+from torch import nn
+from torch.nn.utils.parametrizations import weight_norm
+
+
+def _linear(n_in, n_out):
+    return weight_norm(nn.Linear(n_in, n_out))
+
+
+class GarmentDecoder(nn.Module):
+    def __init__(self, n_clusters: int, cut_dim: int, style_dim: int, widths=(312, 312, 256, 128)):
+        super().__init__()
+        self.n_clusters, self.cut_dim, self.style_dim = n_clusters, cut_dim, style_dim
+        self.style_net = nn.Sequential(_linear(style_dim, 128), nn.ReLU(), _linear(128, 128), nn.ReLU())
+        self.point_in = _linear(3 * n_clusters, 128)
+        self.point_out = _linear(128, 256)
+        layers, n_in = [], 128 + 256 + cut_dim
+        for width in widths:
+            layers += [_linear(n_in, width), nn.ReLU()]
+            n_in = width
+        layers.append(_linear(n_in, 1))
+        self.trunk = nn.Sequential(*layers)
+
+    def body_bias(self, clusters: torch.Tensor) -> torch.Tensor:
+        """c(beta) (B, 128) from the cluster vertices (B, K, 3) of each body (canonical frame, metres)."""
+        weight = self.point_in.weight.view(128, self.n_clusters, 3)
+        return self.point_in.bias - torch.einsum("okc,bkc->bo", weight, clusters)
+
+    def point_matrix(self) -> torch.Tensor:
+        """A (128, 3): the first point layer's response to p itself."""
+        return self.point_in.weight.view(128, self.n_clusters, 3).sum(1)
+
+    def forward(self, points: torch.Tensor, bias: torch.Tensor, z_cut: torch.Tensor, z_style: torch.Tensor):
+        """Distances (B, N) at points (B, N, 3) for bodies given by `bias` (B, 128) and codes (B, C), (B, S).
+
+        The first layer always runs in float32, also under bfloat16 autocast: coordinates in bfloat16 would
+        be rounded to millimetres."""
+        with torch.autocast(points.device.type, enabled=False):
+            h = torch.relu(points.float() @ self.point_matrix().float().T + bias.float()[:, None, :])
+        h = torch.relu(self.point_out(h))
+        style = self.style_net(z_style)
+        n = points.shape[1]
+        features = torch.cat([style[:, None, :].expand(-1, n, -1), h, z_cut[:, None, :].expand(-1, n, -1)], dim=-1)
+        return self.trunk(features)[..., 0]
+
+
+class CutEncoder(nn.Module):
+    """f: UV occlusion map (B, 1, 128, 128) -> z_cut (B, C); used in training only (paper Sec. 3.2)."""
+
+    def __init__(self, cut_dim: int, size: int = 128):
+        super().__init__()
+        channels = [1, 16, 32, 64, 64, 64]
+        layers = []
+        for a, b in zip(channels[:-1], channels[1:]):
+            layers += [nn.Conv2d(a, b, 3, stride=2, padding=1), nn.ReLU()]
+        self.conv = nn.Sequential(*layers)
+        self.head = nn.Linear(64 * (size // 32) ** 2, cut_dim)
+
+    def forward(self, image):
+        return self.head(self.conv(image).flatten(1))

@@ -1,0 +1,192 @@
+"""The outfit folder, the product of a fit (DESIGN 7): write, read back, validate.
+
+    outfit.json   body model and parameters; per garment its class, z_cut, z_style, metrics; the recipe,
+                  per-stage losses, notes, versions, seed
+    body.ply      the posed body in the scan's frame
+    <class>.ply   each garment posed in the scan's frame
+    canonical/    body and garments in their canonical poses (T-pose; A*-pose for pants and skirts)
+    avatar.glb    body and garments in one file for Blender or three.js
+    preview.png   front, side and back: the scan beside the fit
+    labels.npy    the per-vertex labels the fit used (given or found), in the scan's vertex order
+
+outfit.json alone is enough to rebuild every mesh with the garment models.
+"""
+import json
+import os
+from dataclasses import dataclass, field
+
+import numpy as np
+import trimesh
+
+from . import __version__, render
+from .errors import InputError
+from .garment_classes import CLASSES
+
+FORMAT = 1
+
+
+@dataclass
+class GarmentFit:
+    cls: str
+    z: list
+    cut_dim: int
+    vertices: np.ndarray  # posed, scan frame
+    faces: np.ndarray
+    canonical_vertices: np.ndarray
+    canonical_faces: np.ndarray
+    canonical_pose: str = "t_pose"
+    metrics: dict = field(default_factory=dict)
+
+    def record(self) -> dict:
+        return {
+            "class": self.cls,
+            "z": list(map(float, self.z)),
+            "z_cut": list(map(float, self.z[: self.cut_dim])),
+            "z_style": list(map(float, self.z[self.cut_dim :])),
+            "canonical_pose": self.canonical_pose,
+            "metrics": self.metrics,
+            "files": {"posed": f"{self.cls}.ply", "canonical": f"canonical/{self.cls}.ply"},
+        }
+
+
+@dataclass
+class Outfit:
+    body_model: str
+    shape: list
+    pose: list  # (J, 3) axis-angles relative to the T-pose, canonical frame
+    translation: list
+    to_scan: np.ndarray  # (4, 4) canonical frame -> the scan file's frame
+    body_vertices: np.ndarray  # posed, scan frame
+    body_faces: np.ndarray
+    body_canonical: np.ndarray
+    garments: list = field(default_factory=list)
+    labels: np.ndarray | None = None
+    info: dict = field(default_factory=dict)  # recipe, stages, notes, seed, timings, source
+
+    def garment(self, cls: str) -> GarmentFit:
+        for g in self.garments:
+            if g.cls == cls:
+                return g
+        raise KeyError(cls)
+
+    def record(self) -> dict:
+        return {
+            "format": FORMAT,
+            "smplicit_fit_version": __version__,
+            "body": {
+                "model": self.body_model,
+                "shape": list(map(float, self.shape)),
+                "pose": [list(map(float, j)) for j in self.pose],
+                "translation": list(map(float, self.translation)),
+                "frame": "canonical (metres, y up, facing +z); to_scan maps it to the scan's frame",
+                "to_scan": np.asarray(self.to_scan).tolist(),
+            },
+            "garments": [g.record() for g in self.garments],
+            **self.info,
+        }
+
+    def save(self, folder: str, preview_scan=None) -> None:
+        """Write the folder's files (into an existing, empty folder; the CLI stages and renames it)."""
+        os.makedirs(os.path.join(folder, "canonical"), exist_ok=True)
+        trimesh.Trimesh(self.body_vertices, self.body_faces, process=False).export(os.path.join(folder, "body.ply"))
+        trimesh.Trimesh(self.body_canonical, self.body_faces, process=False).export(os.path.join(folder, "canonical", "body.ply"))
+        scene = trimesh.Scene()
+        scene.add_geometry(_coloured(self.body_vertices, self.body_faces, render.PALETTE["skin"]), geom_name="body")
+        for g in self.garments:
+            trimesh.Trimesh(g.vertices, g.faces, process=False).export(os.path.join(folder, f"{g.cls}.ply"))
+            trimesh.Trimesh(g.canonical_vertices, g.canonical_faces, process=False).export(
+                os.path.join(folder, "canonical", f"{g.cls}.ply")
+            )
+            scene.add_geometry(_coloured(g.vertices, g.faces, render.PALETTE[g.cls]), geom_name=g.cls)
+        scene.export(os.path.join(folder, "avatar.glb"))
+        if self.labels is not None:
+            np.save(os.path.join(folder, "labels.npy"), np.asarray(self.labels, np.uint8))
+        with open(os.path.join(folder, "outfit.json"), "w") as handle:
+            json.dump(self.record(), handle, indent=2)
+        render.save_png(os.path.join(folder, "preview.png"), self.preview(preview_scan))
+
+    def preview(self, scan=None, height=420) -> np.ndarray:
+        """Front, side and back of the scan (labels as colours) beside the same views of the fit."""
+        fit = [render.Drawable(self.body_vertices, self.body_faces, color=render.PALETTE["skin"])]
+        fit += [render.Drawable(g.vertices, g.faces, color=render.PALETTE[g.cls]) for g in self.garments]
+        drawables = [fit]
+        if scan is not None:
+            vertices, faces, labels = scan
+            colours = render.LABEL_COLORS[np.minimum(labels, 5)] if labels is not None else None
+            drawables.insert(0, [render.Drawable(vertices, faces, color=render.PALETTE["scan"], vertex_colors=colours, point_radius_px=1.2)])
+        # Views are taken in the canonical frame, so the scan's frame is undone for rendering.
+        to_canonical = np.linalg.inv(self.to_scan)
+        groups = [[_in_frame(d, to_canonical) for d in group] for group in drawables]
+        corners = np.concatenate([d.vertices for group in groups for d in group])
+        bounds = (corners.min(0), corners.max(0))
+        rows = []
+        for group in groups:
+            rows.append(render.hstack([render.render(group, view, height, bounds=bounds) for view in ("front", "side", "back")]))
+        return render.hstack(rows, gap=24)
+
+    @classmethod
+    def load(cls, folder: str) -> "Outfit":
+        problems = validate_folder(folder)
+        if problems:
+            raise InputError(f"{folder} is not a valid outfit folder: {problems[0]}")
+        with open(os.path.join(folder, "outfit.json")) as handle:
+            record = json.load(handle)
+        body = trimesh.load(os.path.join(folder, "body.ply"), process=False)
+        body_canonical = trimesh.load(os.path.join(folder, "canonical", "body.ply"), process=False)
+        garments = []
+        for g in record["garments"]:
+            posed = trimesh.load(os.path.join(folder, g["files"]["posed"]), process=False)
+            canonical = trimesh.load(os.path.join(folder, g["files"]["canonical"]), process=False)
+            garments.append(GarmentFit(g["class"], g["z"], len(g["z_cut"]), np.asarray(posed.vertices), np.asarray(posed.faces),
+                                       np.asarray(canonical.vertices), np.asarray(canonical.faces), g["canonical_pose"], g["metrics"]))
+        labels_path = os.path.join(folder, "labels.npy")
+        info = {k: v for k, v in record.items() if k not in ("format", "smplicit_fit_version", "body", "garments")}
+        return cls(
+            record["body"]["model"], record["body"]["shape"], record["body"]["pose"], record["body"]["translation"],
+            np.asarray(record["body"]["to_scan"]), np.asarray(body.vertices), np.asarray(body.faces), np.asarray(body_canonical.vertices),
+            garments, np.load(labels_path) if os.path.exists(labels_path) else None, info,
+        )
+
+
+def validate_folder(folder: str) -> list:
+    """Problems (empty if none) with an outfit folder: missing files, malformed json, unknown classes."""
+    problems = []
+    path = os.path.join(folder, "outfit.json")
+    if not os.path.isfile(path):
+        return ["outfit.json is missing"]
+    try:
+        with open(path) as handle:
+            record = json.load(handle)
+    except json.JSONDecodeError as error:
+        return [f"outfit.json is not valid JSON ({error})"]
+    if record.get("format") != FORMAT:
+        problems.append(f"outfit.json format {record.get('format')!r}, expected {FORMAT}")
+    for name in ("body.ply", "canonical/body.ply", "avatar.glb", "preview.png"):
+        if not os.path.isfile(os.path.join(folder, name)):
+            problems.append(f"{name} is missing")
+    body = record.get("body", {})
+    for key in ("model", "shape", "pose", "translation", "to_scan"):
+        if key not in body:
+            problems.append(f"outfit.json body.{key} is missing")
+    for g in record.get("garments", []):
+        if g.get("class") not in CLASSES:
+            problems.append(f"unknown garment class {g.get('class')!r}")
+            continue
+        for key in ("z", "z_cut", "z_style", "metrics", "files"):
+            if key not in g:
+                problems.append(f"garment {g['class']}: {key} is missing")
+        for rel in g.get("files", {}).values():
+            if not os.path.isfile(os.path.join(folder, rel)):
+                problems.append(f"{rel} is missing")
+    return problems
+
+
+def _coloured(vertices, faces, colour):
+    mesh = trimesh.Trimesh(vertices, faces, process=False)
+    mesh.visual.face_colors = np.array([*colour, 255], dtype=np.uint8)
+    return mesh
+
+
+def _in_frame(drawable, matrix):
+    vertices = np.asarray(drawable.vertices) @ matrix[:3, :3].T + matrix[:3, 3]
+    return render.Drawable(vertices, drawable.faces, drawable.color, drawable.vertex_colors, drawable.point_radius_px)

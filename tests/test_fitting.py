@@ -1,0 +1,101 @@
+"""End-to-end scan fitting on tiny synthetic scans with a short recipe (tests/data/tiny.toml)."""
+import dataclasses
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from smplicit_fit.fitting.fit import fit_scan
+from smplicit_fit.fitting.recipe import load_recipe
+from smplicit_fit.outfit import Outfit, validate_folder
+from smplicit_fit.scans import read_scan, write_scan_ply
+from smplicit_fit.wardrobe import scans
+from smplicit_fit.wardrobe.scan_folder import write_scan_folder
+
+TINY = os.path.join(os.path.dirname(__file__), "data", "tiny.toml")
+OPTIONS = scans.ScanOptions(views=16, ray_spacing=0.008, poisson_depth=7, target_vertices=12000, holes=1, noise=0.001,
+                            shoes_probability=0.0, hair_probability=0.0, two_layers_probability=0.0, skirt_probability=0.0)
+
+
+@pytest.fixture(scope="module")
+def scan_folder(anny_body, tmp_path_factory):
+    folder = tmp_path_factory.mktemp("scan") / "scan_000"
+    scan = scans.make_scan(anny_body, np.random.default_rng(21), OPTIONS)
+    write_scan_folder(folder, scan, anny_body.name, seed=[21])
+    return folder
+
+
+@pytest.fixture(scope="module")
+def fitted(scan_folder):
+    return fit_scan(str(scan_folder / "scan.ply"), recipe=TINY, seed=0)
+
+
+def test_each_garment_error_falls_well_below_its_start(fitted):
+    assert {g.cls for g in fitted.garments} == {"upper", "pants"}
+    for garment in fitted.garments:
+        m = garment.metrics
+        assert m["surface_mm_end"] < 0.7 * m["surface_mm_start"], (garment.cls, m)
+        assert m["scan_to_garment_mm"] < 25.0
+
+
+def test_outfit_folder_validates_and_reloads(fitted, scan_folder, tmp_path):
+    folder = tmp_path / "outfit"
+    folder.mkdir()
+    scan = read_scan(str(scan_folder / "scan.ply"))
+    fitted.save(str(folder), preview_scan=(scan.points, scan.faces, fitted.labels))
+    assert validate_folder(str(folder)) == []
+    again = Outfit.load(str(folder))
+    assert [g.cls for g in again.garments] == [g.cls for g in fitted.garments]
+    assert np.allclose(again.body_vertices, fitted.body_vertices, atol=1e-5)
+    record = json.loads((folder / "outfit.json").read_text())
+    assert len(record["garments"][0]["z_cut"]) == 6 and len(record["garments"][0]["z_style"]) == 12
+    assert [s["name"] for s in record["stages"]] == ["placement", "body", "garments", "refine"]
+    (folder / "upper.ply").unlink()
+    assert any("upper.ply" in p for p in validate_folder(str(folder)))
+
+
+def test_same_seed_same_outfit(scan_folder, fitted):
+    again = fit_scan(str(scan_folder / "scan.ply"), recipe=TINY, seed=0)
+    assert np.allclose(again.shape, fitted.shape, atol=1e-6)
+    assert np.allclose(again.pose, fitted.pose, atol=1e-6)
+    for a, b in zip(again.garments, fitted.garments):
+        assert np.allclose(a.z, b.z, atol=1e-6)
+
+
+def test_unlabelled_scan_is_segmented(scan_folder):
+    scan = read_scan(str(scan_folder / "scan.ply"))
+    truth = scan.labels.copy()
+    outfit = fit_scan(scan=dataclasses.replace(scan, labels=None), recipe=TINY, seed=0)
+    assert outfit.labels is not None and len(outfit.labels) == len(truth)
+    assert np.mean(outfit.labels == truth) > 0.7
+    assert any("segmented" in note for note in outfit.info["notes"])
+
+
+def test_awkward_scans_still_fit(scan_folder, tmp_path):
+    """Millimetres, z up, a point cloud without faces, with a class of too few points: an outfit and notes."""
+    scan = read_scan(str(scan_folder / "scan.ply"))
+    labels = scan.labels.copy()
+    labels[np.nonzero(labels == 0)[0][:50]] = 5  # 50 'hair' points: too few to fit
+    z_up = scan.points[:, [0, 2, 1]] * np.array([1.0, -1.0, 1.0]) * 1000.0
+    path = tmp_path / "cloud_mm_zup.ply"
+    write_scan_ply(path, z_up, None, labels=labels)
+    body_only = load_recipe(TINY)
+    outfit = fit_scan(str(path), recipe=body_only, seed=0)
+    notes = " ".join(outfit.info["notes"])
+    assert "millimetres" in notes and "+z" in notes and "hair: only 50" in notes
+    assert outfit.body_vertices[:, 2].max() - outfit.body_vertices[:, 2].min() > 1200  # in the file's mm, z up
+    assert {g.cls for g in outfit.garments} <= {"upper", "pants"}
+
+
+def test_cli_fit_writes_an_outfit(scan_folder, tmp_path):
+    out = tmp_path / "outfit"
+    result = subprocess.run([sys.executable, "-m", "cli.main", str(scan_folder / "scan.ply"), "--out", str(out), "--recipe", TINY, "--quiet"],
+                            capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, result.stderr
+    assert validate_folder(str(out)) == []
+    assert "preview.png" in result.stdout
+    for name in ("body.ply", "upper.ply", "pants.ply", "avatar.glb", "canonical/upper.ply", "labels.npy"):
+        assert (out / name).exists(), name

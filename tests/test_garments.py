@@ -1,0 +1,127 @@
+import numpy as np
+import pytest
+import torch
+
+from smplicit_fit.garment_classes import CLASSES
+from smplicit_fit.garments import extract
+from smplicit_fit.garments.generate import garment_mesh, mirror_x, pose_mesh
+from smplicit_fit.garments.model import GarmentModel, LatentSpace, load_garment_model, shipped_model_path
+from smplicit_fit.garments.network import GarmentDecoder
+from smplicit_fit.wardrobe.mesh_ops import euler_characteristic
+
+# Genus of the thin closed shell marching cubes makes around each type: its boundary loops - 1.
+SHELL_GENUS = {"tank": 3, "tshirt": 3, "longsleeve": 3, "hoodie": 3, "jacket": 2, "shorts": 2, "capri": 2,
+               "trousers": 2, "mini": 1, "midi": 1, "long": 1, "flared": 1, "sneaker": 0, "boot": 0}
+
+
+def test_point_encoding_shortcut_equals_concatenated_offsets():
+    torch.manual_seed(0)
+    net = GarmentDecoder(n_clusters=7, cut_dim=6, style_dim=12)
+    clusters = torch.randn(2, 7, 3) * 0.3
+    points = torch.randn(2, 50, 3) * 0.3
+    offsets = (points[:, :, None, :] - clusters[:, None, :, :]).reshape(2, 50, 21)
+    explicit = net.point_in(offsets)
+    shortcut = points @ net.point_matrix().T + net.body_bias(clusters)[:, None, :]
+    assert torch.allclose(explicit, shortcut, atol=1e-5)
+
+
+def test_decoder_shapes_and_gradients(anny_body):
+    model = GarmentModel("upper", np.arange(0, 5000, 10), [0.1] * 3, [0.1] * 3)
+    shape = anny_body.default_shape().requires_grad_(True)
+    z = torch.zeros(2, model.z_dim, requires_grad=True)
+    points = torch.randn(2, 64, 3) * 0.2
+    distance = model.garment_udf(points, anny_body, shape.expand(2, -1), z)
+    assert distance.shape == (2, 64)
+    distance.sum().backward()
+    assert z.grad is not None and float(z.grad.abs().sum()) > 0
+    assert shape.grad is not None and float(shape.grad.abs().sum()) > 0
+
+
+def test_tiny_model_overfits_one_garment():
+    """A small decoder learns one garment's distance field in a few hundred steps."""
+    import trimesh
+
+    torch.manual_seed(0)
+    rng = np.random.default_rng(0)
+    cap = trimesh.creation.icosphere(subdivisions=3, radius=0.15)
+    faces = cap.faces[cap.vertices[cap.faces].mean(1)[:, 1] < 0.05]
+    from smplicit_fit.wardrobe.fields import MeshDistance
+
+    surface = trimesh.sample.sample_surface(trimesh.Trimesh(cap.vertices, faces), 3000, seed=0)[0]
+    points = np.concatenate([rng.uniform(-0.25, 0.25, (3000, 3)), surface + rng.normal(0, 0.01, (3000, 3))])
+    target = torch.as_tensor(np.minimum(MeshDistance(cap.vertices, faces).unsigned(points), 0.1), dtype=torch.float32)[None]
+    points = torch.as_tensor(points, dtype=torch.float32)[None]
+    net = GarmentDecoder(n_clusters=4, cut_dim=2, style_dim=2, widths=(128, 128))
+    clusters = torch.zeros(1, 4, 3)
+    z = torch.zeros(1, 2)
+    optimizer = torch.optim.Adam(net.parameters(), lr=2e-3)
+    errors = []
+    for step in range(400):
+        predicted = net(points, net.body_bias(clusters), z, z)
+        loss = (predicted - target).abs().mean()
+        optimizer.zero_grad()
+        loss.backward()
+        optimizer.step()
+        errors.append(float(loss))
+    assert errors[0] > 0.01
+    assert np.mean(errors[-20:]) < 0.004  # mean error below 4 mm
+
+
+def test_extraction_of_a_sphere_shell_matches_within_half_a_voxel():
+    radius, threshold = 0.25, 0.006
+
+    def field(p):
+        return np.abs(np.linalg.norm(p, axis=1) - radius)
+
+    mesh = extract.extract_mesh(field, [-0.3] * 3, [0.3] * 3, threshold, resolution=128, smooth_iterations=0)
+    r = np.linalg.norm(mesh.vertices, axis=1)
+    assert mesh.voxel == pytest.approx(0.6 / 128)
+    # The shell's two sides sit at radius -+ t_d.
+    assert np.all(np.abs(np.abs(r - radius) - threshold) < 0.5 * mesh.voxel)
+    assert mesh.evaluations < 0.3 * 129**3  # coarse-to-fine: far fewer evaluations than the dense grid
+    dense = extract.dense_extract(field, [-0.3] * 3, [0.3] * 3, threshold, resolution=128)
+    assert abs(len(dense.faces) - len(mesh.faces)) < 0.02 * len(dense.faces)
+    # Two concentric closed spheres: Euler characteristic 2 each.
+    assert euler_characteristic(mesh.vertices, mesh.faces) == 4
+
+
+def test_latent_space_statistics():
+    rng = np.random.default_rng(0)
+    codes = rng.normal(size=(200, 4)) * np.array([3.0, 1.0, 0.5, 0.1])
+    space = LatentSpace.fit(codes, cut_dim=2, types=["a"] * 100 + ["b"] * 100)
+    assert np.allclose(np.abs(space.components[0]), [1, 0, 0, 0], atol=0.1)
+    assert space.variances[0] == pytest.approx(9.0, rel=0.25)
+    assert set(space.prototypes) == {"a", "b"}
+    again = LatentSpace.from_dict(space.to_dict())
+    assert np.allclose(again.covariance, space.covariance)
+    assert np.allclose(space.sample(np.random.default_rng(1), 3), again.sample(np.random.default_rng(1), 3))
+
+
+def test_mirror_keeps_orientation():
+    vertices = np.array([[0.1, 0, 0], [0.2, 0, 0], [0.1, 0.1, 0]])
+    faces = np.array([[0, 1, 2]])
+    mirrored, mirrored_faces = mirror_x(vertices, faces)
+    n0 = np.cross(vertices[1] - vertices[0], vertices[2] - vertices[0])
+    m = mirrored[mirrored_faces[0]]
+    n1 = np.cross(m[1] - m[0], m[2] - m[0])
+    assert n0[2] * n1[2] > 0 and np.all(mirrored[:, 0] < 0)
+
+
+@pytest.mark.parametrize("cls", CLASSES)
+def test_shipped_weights_load_and_prototypes_have_their_topology(anny_body, cls):
+    if not __import__("os").path.exists(shipped_model_path(cls)):
+        pytest.fail(f"no shipped {cls} weights")
+    model = load_garment_model(cls)
+    assert model.latent is not None and model.config.get("recipe")
+    assert sum(p.numel() for p in model.decoder.parameters()) > 300_000
+    shape = anny_body.default_shape()
+    for name, z in model.latent.prototypes.items():
+        mesh = garment_mesh(model, anny_body, shape, torch.as_tensor(z), resolution=128)
+        assert len(mesh.faces) > 500, name
+        if name in SHELL_GENUS and cls != "shoes":
+            pieces = __import__("trimesh").Trimesh(mesh.vertices, mesh.faces, process=False).split(only_watertight=False)
+            main = max(pieces, key=lambda p: len(p.faces))
+            genus = (2 - euler_characteristic(np.asarray(main.vertices), np.asarray(main.faces))) // 2
+            assert genus == SHELL_GENUS[name], f"{cls}/{name}: genus {genus}"
+    posed = pose_mesh(model, anny_body, mesh, shape, anny_body.pose_preset("a_pose", shape))
+    assert posed.vertices.shape == mesh.vertices.shape

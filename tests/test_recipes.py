@@ -1,0 +1,113 @@
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import trimesh
+
+from smplicit_fit.errors import InputError
+from smplicit_fit.fitting.recipe import load_recipe
+from smplicit_fit.resources import recipe_path
+
+
+@pytest.mark.parametrize("name", ["scan", "scan-fast"])
+def test_shipped_recipes_load(name):
+    recipe = load_recipe(name)
+    kinds = [s.kind for s in recipe.stages]
+    assert kinds[0] == "global" and "body" in kinds and "garments" in kinds
+
+
+def test_fast_recipe_does_about_half_the_work():
+    def work(recipe):
+        return sum(s.iterations * s.points for s in recipe.stages if s.kind != "global")
+
+    assert 0.3 < work(load_recipe("scan-fast")) / work(load_recipe("scan")) < 0.6
+
+
+def _edited(tmp_path, old, new):
+    text = open(recipe_path("scan.toml")).read()
+    assert old in text
+    path = tmp_path / "my.toml"
+    path.write_text(text.replace(old, new, 1))
+    return str(path)
+
+
+@pytest.mark.parametrize(
+    "old,new,named",
+    [
+        ("max_points = 60000", "max_pionts = 60000", "max_pionts"),
+        ("max_points = 60000", 'max_points = "many"', "max_points"),
+        ("iterations = 60", "iterations = 6.5", "stages[1].iterations"),
+        ('kind = "body"', 'kind = "bodyy"', "kind"),
+        ('free = ["orientation", "translation", "shape"]', 'free = ["orientation", "height"]', "height"),
+        ("skin = 1.0, inside = 2.0", "skn = 1.0, inside = 2.0", "skn"),
+        ('schedule = "cosine"', 'schedule = "sometimes"', "schedule"),
+    ],
+)
+def test_recipe_errors_name_the_key(tmp_path, old, new, named):
+    with pytest.raises(InputError) as info:
+        load_recipe(_edited(tmp_path, old, new))
+    message = str(info.value)
+    assert named in message and "\n" not in message
+
+
+def test_recipe_that_is_not_toml(tmp_path):
+    path = tmp_path / "bad.toml"
+    path.write_text("[[stages]\nname = ")
+    with pytest.raises(InputError):
+        load_recipe(str(path))
+
+
+def _run_cli(*args):
+    return subprocess.run([sys.executable, "-m", "cli.main", *args], capture_output=True, text=True, timeout=300)
+
+
+def _write_bad_inputs(folder):
+    folder.mkdir()
+    (folder / "empty.ply").write_bytes(b"")
+    (folder / "garbage.ply").write_bytes(os.urandom(500))
+    cube = trimesh.creation.box(extents=(0.05, 0.05, 0.05)).subdivide().subdivide().subdivide()
+    cube.export(folder / "small.ply")  # too small for a person in any unit
+    few = trimesh.PointCloud(np.random.default_rng(0).random((10, 3)))
+    few.export(folder / "few.ply")
+    sphere = trimesh.creation.icosphere(subdivisions=4, radius=0.9)
+    vertices = np.array(sphere.vertices)
+    vertices[5] = np.nan
+    trimesh.Trimesh(vertices, sphere.faces, process=False).export(folder / "nan.ply")
+    (folder / "notes.txt").write_text("not a scan")
+    return ["empty.ply", "garbage.ply", "small.ply", "few.ply", "nan.ply", "notes.txt", "missing.ply"]
+
+
+def test_bad_scans_fail_with_one_line_and_write_nothing(tmp_path):
+    names = _write_bad_inputs(tmp_path / "in")
+    for name in names:
+        out = tmp_path / f"out-{name}"
+        result = _run_cli(str(tmp_path / "in" / name), "--out", str(out))
+        assert result.returncode != 0, name
+        lines = [line for line in result.stderr.strip().splitlines() if line.strip()]
+        assert len(lines) == 1 and "Traceback" not in result.stderr, (name, result.stderr)
+        assert not out.exists(), name
+        assert not any(p.name.startswith(f".out-{name}") for p in tmp_path.iterdir()), name
+
+
+def test_existing_output_is_refused_without_force(tmp_path):
+    out = tmp_path / "outfit"
+    out.mkdir()
+    (out / "keep.txt").write_text("mine")
+    sphere = tmp_path / "s.ply"
+    trimesh.creation.icosphere(subdivisions=3, radius=0.5).export(sphere)
+    result = _run_cli(str(sphere), "--out", str(out))
+    assert result.returncode != 0 and "--force" in result.stderr
+    assert (out / "keep.txt").read_text() == "mine"
+
+
+def test_unbuilt_commands_say_so():
+    result = _run_cli("photos", "shoot/")
+    assert result.returncode == 2 and "not built" in result.stderr
+
+
+def test_help_lists_every_command():
+    result = _run_cli("--help")
+    for command in ("fit", "photos", "bench", "sample", "edit", "repose", "train", "wardrobe", "body"):
+        assert command in result.stdout
