@@ -11,9 +11,10 @@
 4. Re-targeting: one code on 5 very different bodies, share of garment vertices outside the body
    (target >= 98%).
 
-Run: python bench/bench_garment_model.py [--per-type 4] [--random 100] [--resolution 256] [--classes ...]
+Run: python bench/bench_garment_model.py [--per-type 4] [--random 100] [--resolution 256] [--iterations 200] [--classes ...]
 """
 import argparse
+import json
 import os
 import sys
 import time
@@ -27,6 +28,7 @@ from common import write_result  # noqa: E402
 
 from smplicit_fit import render  # noqa: E402
 from smplicit_fit.body import load_body_model  # noqa: E402
+from smplicit_fit.garment_classes import CLASSES  # noqa: E402
 from smplicit_fit.garments.generate import garment_mesh  # noqa: E402
 from smplicit_fit.garments.model import load_garment_model  # noqa: E402
 from smplicit_fit.garments.reconstruct import fit_code  # noqa: E402
@@ -82,15 +84,18 @@ def held_out(body, cls, per_type, rng_seed):
             rng = np.random.default_rng([HELD_OUT_SEED, rng_seed, t, k])
             ctx = BodyContext(body, torch.as_tensor(sample_shape(body, rng), dtype=body.dtype)[None])
             garment = catalog.sample_garment(ctx, cls, rng, entry.name)
-            points, distance = samples.distance_samples(garment, 30000, rng)
+            # Sampled as the training data is: over the class's whole region and near the body, so that
+            # the fit sees where this garment is not (a tank's bare arms) as well as where it is.
+            points, distance = samples.distance_samples(garment, 30000, rng, box=catalog.region_box(ctx, cls),
+                                                        body_vertices=ctx.vertices[garment.pose])
             out.append((ctx, garment, points, distance))
     return out
 
 
-def reconstruction(model, body, cls, per_type, resolution):
+def reconstruction(model, body, cls, per_type, resolution, iterations):
     rows = []
-    for ctx, garment, points, distance in held_out(body, cls, per_type, hash(cls) % 1000):
-        z = fit_code(model, body, ctx.shape, points, distance, iterations=300)
+    for ctx, garment, points, distance in held_out(body, cls, per_type, CLASSES.index(cls)):
+        z = fit_code(model, body, ctx.shape, points, distance, iterations=iterations)
         mesh = garment_mesh(model, body, ctx.shape, torch.as_tensor(z), resolution=resolution)
         if cls == "shoes":  # the source is the left shoe; compare with the reconstruction's left half
             keep = mesh.vertices[mesh.faces].mean(1)[:, 0] > 0
@@ -188,16 +193,18 @@ def main():
     parser.add_argument("--per-type", type=int, default=4)
     parser.add_argument("--random", type=int, default=100)
     parser.add_argument("--resolution", type=int, default=256)
+    parser.add_argument("--iterations", type=int, default=200, help="z-only optimisation steps per garment")
     parser.add_argument("--classes", default="upper,pants,skirt,shoes,hair")
     args = parser.parse_args()
     torch.set_num_threads(2)
     body = load_body_model()
-    result = {"per_type": args.per_type, "resolution": args.resolution, "classes": {}}
-    started = time.perf_counter()
+    result = {"per_type": args.per_type, "resolution": args.resolution, "random": args.random, "iterations": args.iterations,
+              "classes": {}}
     for cls in args.classes.split(","):
+        started = time.perf_counter()
         model = load_garment_model(cls)
         print(f"{cls}: reconstructing held-out garments", flush=True)
-        rows = reconstruction(model, body, cls, args.per_type, args.resolution)
+        rows = reconstruction(model, body, cls, args.per_type, args.resolution, args.iterations)
         entry = {"reconstruction": summarise(rows, cls), "rows": rows}
         print(f"{cls}: random samples", flush=True)
         entry["random_valid"] = random_validity(model, body, args.random, min(args.resolution, 128))
@@ -207,12 +214,23 @@ def main():
             entry["retargeting_outside"] = retargeting(model, body, model.latent.prototypes["tshirt"], min(args.resolution, 192))
         if cls == "pants":
             entry["pc1_length_r"] = correlation(model, rows, "length")
+        entry["seconds"] = time.perf_counter() - started
         result["classes"][cls] = entry
         s = entry["reconstruction"]
         print(f"{cls}: two-way {s['mean_two_way_mm']:.2f} mm (target {s['target_mm']}), genus match {s['genus_match']:.0%}, "
               f"random valid {entry['random_valid']:.0%}", flush=True)
-    result["seconds"] = time.perf_counter() - started
-    write_result("garment_model", result)
+    write_result("garment_model", merge_earlier(result))
+
+
+def merge_earlier(result):
+    """Classes measured by an earlier run with the same settings are kept, so classes can be run one at a time."""
+    path = os.path.join(RESULTS, "garment_model.json")
+    if os.path.isfile(path):
+        with open(path) as handle:
+            earlier = json.load(handle)
+        if all(earlier.get(k) == result[k] for k in ("per_type", "resolution", "random", "iterations")):
+            result["classes"] = {**earlier.get("classes", {}), **result["classes"]}
+    return result
 
 
 if __name__ == "__main__":

@@ -1,8 +1,6 @@
 """`smplicit-fit SCAN --out DIR`: fit a body and a separate mesh for every garment to a 3D scan."""
 import os
 
-import torch
-
 from smplicit_fit.errors import InputError
 from smplicit_fit.fitting.fit import fit_scan
 from smplicit_fit.fitting.recipe import load_recipe
@@ -23,14 +21,15 @@ def add_arguments(parser):
     parser.add_argument("--up", choices=("+x", "-x", "+y", "-y", "+z", "-z"), help="the scan's up axis (default: detected)")
     parser.add_argument("--units", choices=("m", "cm", "mm"), help="the scan's units (default: detected)")
     parser.add_argument("--body", default="anny", help="body model: anny (default), smpl:FILE or smplx:FILE")
-    parser.add_argument("--device", default="cpu", choices=("cpu", "cuda"), help="cpu (default) or cuda when present")
+    parser.add_argument("--device", default="cpu", choices=("cpu", "cuda"), help="cpu (the only one the fitter uses so far)")
     parser.add_argument("--force", action="store_true", help="replace an existing --out folder")
 
 
 def run(args):
     check_output_folder(args.out, args.force)
-    if args.device == "cuda" and not torch.cuda.is_available():
-        raise InputError("--device cuda: no CUDA device is available here")
+    if args.device == "cuda":
+        # Not yet: the fit is a sequence of small batches that the CPU does well; say so rather than ignore it.
+        raise InputError("--device cuda: the scan fitter runs on the CPU only in this version; leave --device out")
     recipe = load_recipe(args.recipe)
     garments = [g.strip() for g in args.garments.split(",") if g.strip()] if args.garments else None
     progress = Progress(args.quiet)
@@ -49,7 +48,7 @@ def run(args):
 
     with staged_output(args.out, args.force) as staging:
         outfit = fit_scan(scan=scan, recipe=recipe, garments=garments, joints=args.joints, seed=args.seed,
-                          body_spec=args.body, device=args.device, progress=on_progress)
+                          body_spec=args.body, progress=on_progress)
         for bar in bars.values():
             bar.close()
         outfit.save(staging, preview_scan=(scan.in_source_frame(scan.points), scan.faces, outfit.labels))

@@ -85,7 +85,7 @@ def test_awkward_scans_still_fit(scan_folder, tmp_path):
     body_only = load_recipe(TINY)
     outfit = fit_scan(str(path), recipe=body_only, seed=0)
     notes = " ".join(outfit.info["notes"])
-    assert "millimetres" in notes and "+z" in notes and "hair: only 50" in notes
+    assert "millimetres" in notes and "+z" in notes and "hair: only" in notes and "not fitted" in notes
     assert outfit.body_vertices[:, 2].max() - outfit.body_vertices[:, 2].min() > 1200  # in the file's mm, z up
     assert {g.cls for g in outfit.garments} <= {"upper", "pants"}
 

@@ -18,6 +18,7 @@ from ..errors import InputError
 from ..garment_classes import CLASSES, LABELS
 from ..garments.generate import garment_mesh, pose_mesh
 from ..garments.model import load_garment_model
+from ..garments.precision import network_precision
 from ..outfit import GarmentFit, Outfit
 from ..scans import read_scan
 from . import segment
@@ -81,7 +82,9 @@ def best_prototype(model, body, state, samples: GarmentSamples) -> np.ndarray:
         costs = []
         for z in candidates:
             z_t = torch.as_tensor(np.asarray(z, np.float32))[None]
-            costs.append(float((model.garment_udf(points, body, shape, z_t, clusters=clusters)[0] - target).abs().mean()))
+            with network_precision():
+                predicted = model.garment_udf(points, body, shape, z_t, clusters=clusters)[0].float()
+            costs.append(float((predicted - target).abs().mean()))
     return np.asarray(candidates[int(np.argmin(costs))])
 
 
@@ -91,7 +94,9 @@ def surface_error_mm(model, body, state, samples: GarmentSamples) -> float:
         shape, pose = state.shape(), state.pose()
         unposed = body.unpose_points(torch.as_tensor(samples.surface, dtype=body.dtype)[None], shape, pose, state.translation,
                                      kind=model.pose_kind).float()
-        return float(1000 * model.garment_udf(unposed, body, shape.float(), state.codes[model.cls])[0].abs().mean())
+        with network_precision():
+            predicted = model.garment_udf(unposed, body, shape.float(), state.codes[model.cls])[0].float()
+        return float(1000 * predicted.abs().mean())
 
 
 def garment_metrics(mesh_vertices, mesh_faces, scan_points) -> dict:
@@ -109,7 +114,7 @@ def garment_metrics(mesh_vertices, mesh_faces, scan_points) -> dict:
 
 
 def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=None, joints=None, up=None, units=None,
-             seed: int = 0, body_spec: str = "anny", device: str = "cpu", progress=None, models=None) -> Outfit:
+             seed: int = 0, body_spec: str = "anny", progress=None, models=None) -> Outfit:
     """Fit body and garments to a scan file (or an already read `scan`); returns the Outfit.
 
     garments: classes to fit (default: from the labels, or found by segmenting the scan). progress: a callable
@@ -146,7 +151,7 @@ def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=No
             if not labelled and not segmented:
                 target = _segment(body, state, target, scan, context)
                 segmented = True
-            _choose_garments(body, state, target, context, garments, models, device)
+            _choose_garments(body, state, target, context, garments, models)
             if not context.models:
                 context.notes.append("no garment found to fit: body only")
                 break
@@ -190,7 +195,7 @@ def _segment(body, state, target, scan, context):
     return target
 
 
-def _choose_garments(body, state, target, context, garments, models, device):
+def _choose_garments(body, state, target, context, garments, models):
     recipe = context.recipe
     if garments:
         unknown = [c for c in garments if c not in CLASSES]

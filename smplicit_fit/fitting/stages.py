@@ -5,6 +5,7 @@ import numpy as np
 import torch
 
 from ..body import JOINT_INDEX
+from ..garments.precision import network_precision
 from . import losses
 from .global_init import global_fit
 from .recipe import Stage, learning_rate
@@ -205,7 +206,8 @@ def run_garments(stage: Stage, state, target, context, progress=None) -> StageRe
             surface, free = points_of[cls]
             z = state.codes[cls]
             points = torch.cat([surface, free])[None]
-            predicted = model.garment_udf(points, body, shape.float(), z, clusters=None if body_free else clusters[cls])[0]
+            with network_precision():
+                predicted = model.garment_udf(points, body, shape.float(), z, clusters=None if body_free else clusters[cls])[0].float()
             target_free = torch.as_tensor(samples[cls].free_distance[picks[cls][1]], dtype=torch.float32)
             # In millimetres, so that recipe weights read naturally.
             terms["surface"] = terms["surface"] + 1000 * predicted[: len(surface)].abs().mean() / len(context.models)

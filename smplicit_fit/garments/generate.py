@@ -6,6 +6,7 @@ import torch
 
 from .extract import extract_mesh
 from .model import GarmentModel
+from .precision import network_precision
 
 
 @dataclass
@@ -17,7 +18,7 @@ class GarmentMesh:
     components: int = 0
 
 
-def udf_function(model: GarmentModel, body, shape: torch.Tensor, z: torch.Tensor, bf16: bool = True):
+def udf_function(model: GarmentModel, body, shape: torch.Tensor, z: torch.Tensor, bf16: bool | None = None):
     """A numpy field (N, 3) -> (N,) for extraction; the body's cluster bias is computed once."""
     with torch.no_grad():
         bias = model.decoder.body_bias(model.clusters(body, shape).float())
@@ -25,7 +26,7 @@ def udf_function(model: GarmentModel, body, shape: torch.Tensor, z: torch.Tensor
         z_cut, z_style = z[:, : model.cut_dim], z[:, model.cut_dim :]
 
     def field(points: np.ndarray) -> np.ndarray:
-        with torch.no_grad(), torch.autocast("cpu", dtype=torch.bfloat16, enabled=bf16):
+        with torch.no_grad(), network_precision(bf16):
             out = model.decoder(torch.as_tensor(points)[None], bias, z_cut, z_style)
         return out[0].float().numpy()
 
@@ -60,7 +61,7 @@ def mirror_x(vertices: np.ndarray, faces: np.ndarray):
     return vertices * np.array([-1.0, 1.0, 1.0]), faces[:, ::-1].copy()
 
 
-def garment_mesh(model: GarmentModel, body, shape: torch.Tensor, z, resolution: int = 256, bf16: bool = True,
+def garment_mesh(model: GarmentModel, body, shape: torch.Tensor, z, resolution: int = 256, bf16: bool | None = None,
                  tighten: bool = True) -> GarmentMesh:
     """The canonical garment mesh for code z on the shaped body; shoes come as a left and a mirrored right.
 

@@ -111,9 +111,10 @@ class GarmentModel(torch.nn.Module):
 
         Differentiable in points, z and the body shape (through the cluster vertices); pass precomputed
         `clusters` to skip re-posing the body."""
-        if clusters is None:
-            clusters = self.clusters(body, shape)
-        bias = self.decoder.body_bias(clusters.to(points.dtype))
+        with torch.autocast(points.device.type, enabled=False):  # the body and its bias stay float32
+            if clusters is None:
+                clusters = self.clusters(body, shape)
+            bias = self.decoder.body_bias(clusters.float())
         return self.decoder(points, bias, z[:, : self.cut_dim], z[:, self.cut_dim :])
 
     # --- files ---------------------------------------------------------------------------------------------------
