@@ -7,7 +7,7 @@
    vertical by a random angle, half of them also upside down; success = body error <= 40 mm (target >= 95%).
 3. Automatic segmentation of unlabelled scans: share of vertices labelled as in the ground truth (>= 85%).
 
-Run: python bench/bench_fit.py [--scans 6] [--robust 20] [--segment 4] [--seed 0]
+Run: python bench/bench_fit.py [--scans 6] [--robust 20] [--segment 4] [--seed 0] [--data SCANS]
 """
 import argparse
 import dataclasses
@@ -54,12 +54,15 @@ def main():
     parser.add_argument("--robust", type=int, default=20)
     parser.add_argument("--segment", type=int, default=4)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--data", help="a folder of wardrobe scans to use (e.g. a `smplicit-fit bench` run's scans/) instead of making them")
     args = parser.parse_args()
     torch.set_num_threads(2)
-    work = tempfile.mkdtemp(prefix="bench-fit-")
     count = max(args.scans, args.segment, min(args.robust, 10))
-    folders = make_data(os.path.join(work, "scans"), count, seed=1000 + args.seed, jobs=2)
-    result = {"scans": [], "robust": [], "segment": []}
+    if args.data:
+        folders = sorted(os.path.join(args.data, n) for n in os.listdir(args.data) if n.startswith("scan_"))[:count]
+    else:
+        folders = make_data(os.path.join(tempfile.mkdtemp(prefix="bench-fit-"), "scans"), count, seed=1000 + args.seed, jobs=2)
+    result = {"data": os.path.abspath(args.data) if args.data else f"made, seed {1000 + args.seed}", "scans": [], "robust": [], "segment": []}
 
     for folder in folders[: args.scans]:
         scan = read_scan(os.path.join(folder, "scan.ply"))

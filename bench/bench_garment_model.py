@@ -215,6 +215,7 @@ def main():
         if cls == "pants":
             entry["pc1_length_r"] = correlation(model, rows, "length")
         entry["seconds"] = time.perf_counter() - started
+        entry["settings"] = {k: result[k] for k in ("per_type", "resolution", "random", "iterations")}
         result["classes"][cls] = entry
         s = entry["reconstruction"]
         print(f"{cls}: two-way {s['mean_two_way_mm']:.2f} mm (target {s['target_mm']}), genus match {s['genus_match']:.0%}, "
@@ -223,13 +224,14 @@ def main():
 
 
 def merge_earlier(result):
-    """Classes measured by an earlier run with the same settings are kept, so classes can be run one at a time."""
+    """Classes measured by an earlier run are kept (each with its own settings), so classes can be run one at a time."""
     path = os.path.join(RESULTS, "garment_model.json")
     if os.path.isfile(path):
         with open(path) as handle:
             earlier = json.load(handle)
-        if all(earlier.get(k) == result[k] for k in ("per_type", "resolution", "random", "iterations")):
-            result["classes"] = {**earlier.get("classes", {}), **result["classes"]}
+        for cls, entry in earlier.get("classes", {}).items():
+            entry.setdefault("settings", {k: earlier.get(k) for k in ("per_type", "resolution", "random", "iterations")})
+        result["classes"] = {**earlier.get("classes", {}), **result["classes"]}
     return result
 
 

@@ -65,7 +65,9 @@ def main():
         lines.append("")
         for cls, e in model["classes"].items():
             per_type = ", ".join(f"{t} {v:.2f}" for t, v in e["reconstruction"]["per_type_mm"].items())
-            lines.append(f"- {cls} per type (mm): {per_type}")
+            settings = e.get("settings", {})
+            lines.append(f"- {cls} per type (mm): {per_type}; {settings.get('per_type')} held-out garments per type at "
+                         f"{settings.get('resolution')}³, {settings.get('iterations')} z steps; {settings.get('random')} random samples")
         lines.append("")
     fit = load("fit")
     if fit:
@@ -80,6 +82,16 @@ def main():
                   f"{len(fit['robust'])} scans with body error ≤ 40 mm (target ≥ 95%).",
                   f"Automatic segmentation: {fmt(100 * s.get('segmentation_accuracy_median', float('nan')), 0, '%')} of vertices "
                   "labelled as in the truth (median; target ≥ 85%).", ""]
+    sizer = load(os.path.join("sizer-like", "report"))
+    if sizer:
+        lines += ["## Sizer-style benchmark (`smplicit-fit bench`)", "",
+                  f"{len(sizer['scans'])} scans ({sizer['settings'].get('data')}); full report with the paper's values beside ours "
+                  "in [results/sizer-like/report.md](results/sizer-like/report.md).", "",
+                  "| method | short lower | short upper | long lower | long upper | body error | time/scan |", "|---|---|---|---|---|---|---|"]
+        for method, m in sizer["summary"].items():
+            cells = " | ".join(fmt(m["table2"][c], 2) for c in ("short lower", "short upper", "long lower", "long upper"))
+            lines.append(f"| {method} | {cells} | {fmt(m['body_error_mm'])} mm | {m['seconds_median']:.0f} s |")
+        lines.append("")
     with open(os.path.join(HERE, "RESULTS.md"), "w") as handle:
         handle.write("\n".join(lines) + "\n")
     print("\n".join(lines))

@@ -70,16 +70,25 @@ class ScanTarget:
         normal = torch.as_tensor(self.normals[index], dtype=query.dtype)
         return ((query - anchor) * normal).sum(-1)
 
-    def free_space_samples(self, cls: str, count: int, rng: np.random.Generator, sigmas=(0.01, 0.03)):
+    def free_space_samples(self, cls: str, count: int, rng: np.random.Generator, sigmas=(0.01, 0.03), elsewhere=0.3,
+                           reach=0.15):
         """Points near the class's scan surface with their distance to it, clipped at the class's d_max.
 
-        The distance is to the scan points of that class only: the garment is what the scanner saw of it."""
+        The distance is to the scan points of that class only: the garment is what the scanner saw of it. A
+        share `elsewhere` of the samples lies just off the scan's other points (skin, other garments) within
+        `reach` of the class's bounds: there the garment is known to be absent, which is what stops a tank
+        top from growing sleeves over bare arms."""
         index = self.class_points(cls)
         if len(index) == 0:
             return np.zeros((0, 3)), np.zeros(0)
         scale = D_MAX[cls] / 0.1
-        base = self.points[index[rng.integers(0, len(index), count)]]
+        lo, hi = self.points[index].min(0) - reach * scale, self.points[index].max(0) + reach * scale
+        others = np.nonzero((self.labels != LABELS[cls]) & np.all((self.points > lo) & (self.points < hi), axis=1))[0]
+        n_else = int(round(count * elsewhere)) if len(others) else 0
+        base = np.concatenate([self.points[index[rng.integers(0, len(index), count - n_else)]],
+                               self.points[others[rng.integers(0, max(1, len(others)), n_else)]]])
         sigma = np.where(rng.random(count) < 0.5, sigmas[0], sigmas[1]) * scale
+        sigma[count - n_else :] = sigmas[0] * scale
         samples = base + rng.normal(size=(count, 3)) * sigma[:, None]
         distance, _ = self.class_tree(cls).query(samples, workers=-1)
         return samples, np.minimum(distance, D_MAX[cls])
