@@ -28,8 +28,15 @@ weights: $(STAMP)
 test: $(STAMP)
 	$(PY) -m pytest -q
 
+# The benchmark scripts (hours in all on 2 cores), then bench/RESULTS.md from their JSON.
 bench: $(STAMP)
 	$(PY) bench/bench_body.py
+	$(PY) bench/bench_wardrobe.py
+	$(PY) bench/bench_extract.py
+	$(PY) bench/bench_garment_model.py
+	$(PY) bench/bench_fit.py
+	$(VENV)/bin/smplicit-fit bench --make 12 --seed 0 --out bench/results/sizer-like --force
+	$(PY) bench/summarise.py
 
 clean-venv:
 	rm -rf $(VENV)
