@@ -69,7 +69,12 @@ def plausible(model, body, shape, mesh) -> bool:
     """One main component (>= 90% of faces) spanning at least a fifth of the class's box on its longest axis."""
     if mesh is None or len(mesh.faces) == 0:
         return False
-    pieces = trimesh.Trimesh(mesh.vertices, mesh.faces, process=False).split(only_watertight=False)
+    faces = mesh.faces
+    if model.cls == "shoes":  # a left shoe and its mirror image: judge the left one
+        faces = faces[mesh.vertices[faces].mean(1)[:, 0] > 0]
+        if len(faces) == 0:
+            return False
+    pieces = trimesh.Trimesh(mesh.vertices, faces, process=False).split(only_watertight=False)
     sizes = np.array([len(p.faces) for p in pieces])
     lo, hi = model.box(body, shape)
     main = pieces[int(sizes.argmax())]

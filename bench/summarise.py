@@ -60,7 +60,7 @@ def main():
                 other.append(f"interpolation valid {e['interpolation_valid']:.0%}")
             if "retargeting_outside" in e:
                 other.append(f"retargeting outside body {min(e['retargeting_outside']):.1%} (worst of 5)")
-            lines.append(f"| {cls} | {r['mean_two_way_mm']:.2f} mm | ≤ {r['target_mm']} mm | {fmt(100 * r['genus_match'], 0, '%')} | "
+            lines.append(f"| {cls} | {r['mean_two_way_mm']:.2f} mm | ≤ {r['target_mm']} mm | {fmt(None if r['genus_match'] != r['genus_match'] else 100 * r['genus_match'], 0, '%')} | "
                          f"{e['random_valid']:.0%} | {'; '.join(other)} |")
         lines.append("")
         for cls, e in model["classes"].items():

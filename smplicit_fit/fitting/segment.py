@@ -11,6 +11,7 @@ from scipy.spatial import cKDTree
 
 from ..body import JOINT_INDEX, PART_INDEX, PART_NAMES
 from ..garment_classes import LABELS
+from ..garments.precision import network_precision
 from .losses import vertex_normals
 
 SKIN_OFFSET = 0.007  # metres: points closer to the fitted body than this are taken as skin
@@ -42,8 +43,11 @@ def bridges_between_legs(body, state, points: np.ndarray, labels: np.ndarray) ->
     hip_y = joints[JOINT_INDEX["left_hip"], 1]
     knee_y = joints[JOINT_INDEX["left_knee"], 1]
     legs = labels == LABELS["pants"]
-    between = legs & (np.abs(canonical[:, 0]) < 0.035) & (canonical[:, 1] < hip_y - 0.15) & (canonical[:, 1] > knee_y)
-    return int(between.sum()) > max(30, 0.01 * int(legs.sum()))
+    # In front of or behind the thighs, not in the gap between them, where loose trouser legs also reach.
+    off_the_legs = np.abs(canonical[:, 2] - joints[JOINT_INDEX["left_hip"], 2]) > 0.06
+    between = legs & off_the_legs & (np.abs(canonical[:, 0]) < 0.035) & (canonical[:, 1] < hip_y - 0.15) & (canonical[:, 1] > knee_y)
+    # A skirt's panels cover about a twentieth of its surface there; loose trouser fronts a few points.
+    return int(between.sum()) > max(30, 0.03 * int(legs.sum()))
 
 
 def segment_scan(body, state, target, colors=None):
@@ -98,7 +102,11 @@ def relabel_by_models(body, state, target, labels, models, margin=0.004):
         points = torch.as_tensor(target.points, dtype=body.dtype)[None]
         for cls, model in models.items():
             unposed = body.unpose_points(points, shape, pose, state.translation, kind=model.pose_kind).float()
-            values = model.garment_udf(unposed, body, shape.float(), state.codes[cls])[0].numpy()
+            with network_precision():
+                values = model.garment_udf(unposed, body, shape.float(), state.codes[cls])[0].float().numpy()
+            # Outside its class's box a model was never trained: its values there say nothing.
+            lo, hi = model.box(body, shape.float())
+            values[~np.all((unposed[0].numpy() > lo) & (unposed[0].numpy() < hi), axis=1)] = np.inf
             better = values < best_value
             best_value[better] = values[better]
             best_class[better] = LABELS[cls]
