@@ -72,16 +72,21 @@ def main():
     fit = load("fit")
     if fit:
         s = fit["summary"]
-        lines += ["## Scan fitting (`bench/bench_fit.py`)", "", "| recipe | time (median) | body error | scan → garment (median per class) |",
-                  "|---|---|---|---|"]
-        for recipe in ("scan", "scan-fast"):
-            if recipe in s:
-                per = ", ".join(f"{c} {v:.1f} mm" for c, v in s[recipe]["scan_to_garment_mm_median"].items())
-                lines.append(f"| {recipe} | {s[recipe]['seconds_median']:.0f} s | {s[recipe]['body_error_mm_median']:.1f} mm | {per} |")
-        lines += ["", f"Arbitrary yaw / either up axis: {fmt(100 * s.get('robust_success', float('nan')), 0, '%')} of "
-                  f"{len(fit['robust'])} scans with body error ≤ 40 mm (target ≥ 95%).",
-                  f"Automatic segmentation: {fmt(100 * s.get('segmentation_accuracy_median', float('nan')), 0, '%')} of vertices "
-                  "labelled as in the truth (median; target ≥ 85%).", ""]
+        lines += ["## Scan fitting (`bench/bench_fit.py`)", ""]
+        if any(recipe in s for recipe in ("scan", "scan-fast")):
+            lines += ["| recipe | time (median) | body error | scan → garment (median per class) |", "|---|---|---|---|"]
+            for recipe in ("scan", "scan-fast"):
+                if recipe in s:
+                    per = ", ".join(f"{c} {v:.1f} mm" for c, v in s[recipe]["scan_to_garment_mm_median"].items())
+                    lines.append(f"| {recipe} | {s[recipe]['seconds_median']:.0f} s | {s[recipe]['body_error_mm_median']:.1f} mm | {per} |")
+            lines.append("")
+        if "robust_success" in s:
+            lines.append(f"Arbitrary yaw / either up axis: {100 * s['robust_success']:.0f}% of {len(fit['robust'])} scans with body "
+                         "error ≤ 40 mm (target ≥ 95%).")
+        if "segmentation_accuracy_median" in s:
+            lines.append(f"Automatic segmentation: {100 * s['segmentation_accuracy_median']:.0f}% of vertices labelled as in the "
+                         "truth (median; target ≥ 85%).")
+        lines.append("")
     sizer = load(os.path.join("sizer-like", "report"))
     if sizer:
         lines += ["## Sizer-style benchmark (`smplicit-fit bench`)", "",
