@@ -37,7 +37,7 @@ from smplicit_fit.wardrobe.bodies import sample_shape  # noqa: E402
 from smplicit_fit.wardrobe.body_context import BodyContext  # noqa: E402
 from smplicit_fit.wardrobe.fields import MeshDistance  # noqa: E402
 from smplicit_fit.wardrobe.garment import EXPECTED_LOOPS  # noqa: E402
-from smplicit_fit.wardrobe.mesh_ops import euler_characteristic  # noqa: E402
+from smplicit_fit.wardrobe.mesh_ops import shell_genus  # noqa: E402
 
 TARGET_MM = {"upper": 5.0, "pants": 5.0, "skirt": 5.0, "shoes": 4.0, "hair": 8.0}
 HELD_OUT_SEED = 9000  # training data uses seeds 101-105
@@ -53,16 +53,8 @@ def two_way_distance(vertices, faces, source_vertices, source_faces, n=20000, se
     return float(to_rec.mean()), float(to_src.mean())
 
 
-def main_component(vertices, faces):
-    pieces = trimesh.Trimesh(vertices, faces, process=False).split(only_watertight=False)
-    if not pieces:
-        return None, 0
-    sizes = np.array([len(p.faces) for p in pieces])
-    return pieces[int(sizes.argmax())], len(pieces)
-
-
-def shell_genus(mesh):
-    return (2 - euler_characteristic(np.asarray(mesh.vertices), np.asarray(mesh.faces))) // 2
+def piece_count(vertices, faces) -> int:
+    return len(trimesh.Trimesh(vertices, faces, process=False).split(only_watertight=False))
 
 
 def plausible(model, body, shape, mesh) -> bool:
@@ -108,9 +100,9 @@ def reconstruction(model, body, cls, per_type, resolution, iterations):
         else:
             faces = mesh.faces
         src_to_rec, rec_to_src = two_way_distance(mesh.vertices, faces, garment.vertices, garment.faces)
-        main, pieces = main_component(mesh.vertices, faces)
+        pieces = piece_count(mesh.vertices, faces)
         expected = EXPECTED_LOOPS.get((cls, garment.type))
-        genus = shell_genus(main) if main is not None else None
+        genus = shell_genus(mesh.vertices, faces) if len(faces) else None
         rows.append({
             "type": garment.type,
             "params": garment.params,

@@ -8,7 +8,7 @@ from smplicit_fit.garments import extract
 from smplicit_fit.garments.generate import garment_mesh, mirror_x, pose_mesh
 from smplicit_fit.garments.model import GarmentModel, LatentSpace, load_garment_model, shipped_model_path
 from smplicit_fit.garments.network import GarmentDecoder
-from smplicit_fit.wardrobe.mesh_ops import euler_characteristic
+from smplicit_fit.wardrobe.mesh_ops import euler_characteristic, shell_genus
 
 # Genus of the thin closed shell marching cubes makes around each type: its boundary loops - 1.
 SHELL_GENUS = {
@@ -20,11 +20,6 @@ SHELL_GENUS = {
 # tested on its own below so that the day it is fixed the suite says so.
 KNOWN_GAPS = {("upper", "jacket")}
 
-
-def shell_genus(mesh) -> int:
-    pieces = trimesh.Trimesh(mesh.vertices, mesh.faces, process=False).split(only_watertight=False)
-    main = max(pieces, key=lambda p: len(p.faces))
-    return (2 - euler_characteristic(np.asarray(main.vertices), np.asarray(main.faces))) // 2
 
 
 def test_point_encoding_shortcut_equals_concatenated_offsets():
@@ -132,7 +127,8 @@ def test_shipped_weights_load_and_prototypes_have_their_topology(anny_body, cls)
         mesh = garment_mesh(model, anny_body, shape, torch.as_tensor(z), resolution=128)
         assert len(mesh.faces) > 500, name
         if name in expected and (cls, name) not in KNOWN_GAPS:
-            assert shell_genus(mesh) == expected[name], f"{cls}/{name}: genus {shell_genus(mesh)}"
+            genus = shell_genus(mesh.vertices, mesh.faces)
+            assert genus == expected[name], f"{cls}/{name}: genus {genus}"
     posed = pose_mesh(model, anny_body, mesh, shape, anny_body.pose_preset("a_pose", shape))
     assert posed.vertices.shape == mesh.vertices.shape
 
@@ -141,4 +137,4 @@ def test_shipped_weights_load_and_prototypes_have_their_topology(anny_body, cls)
 def test_jacket_prototype_has_its_front_opening(anny_body):
     model = load_garment_model("upper")
     mesh = garment_mesh(model, anny_body, anny_body.default_shape(), torch.as_tensor(model.latent.prototypes["jacket"]), resolution=128)
-    assert shell_genus(mesh) == SHELL_GENUS["upper"]["jacket"]
+    assert shell_genus(mesh.vertices, mesh.faces) == SHELL_GENUS["upper"]["jacket"]

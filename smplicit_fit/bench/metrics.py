@@ -1,17 +1,16 @@
 """Distances the benchmark reports (paper Table 2): labelled scan points to a fitted surface and back, and the
 body-under-clothing vertex error. All inputs in one frame, metres in, millimetres out."""
 import numpy as np
-import open3d as o3d
 from scipy.spatial import cKDTree
+
+from ..wardrobe.fields import MeshDistance
 
 
 def points_to_surface(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     """Distance (N,) in metres from points (N, 3) to the triangle surface (vertices, faces)."""
     if len(points) == 0:
         return np.zeros(0)
-    scene = o3d.t.geometry.RaycastingScene()
-    scene.add_triangles(o3d.core.Tensor(np.asarray(vertices, np.float32)), o3d.core.Tensor(np.asarray(faces, np.uint32)))
-    return scene.compute_distance(o3d.core.Tensor(np.asarray(points, np.float32))).numpy().astype(np.float64)
+    return MeshDistance(vertices, faces).unsigned(points).astype(np.float64)
 
 
 def surface_to_points(vertices: np.ndarray, faces: np.ndarray, points: np.ndarray, samples: int = 20000, seed: int = 0) -> np.ndarray:

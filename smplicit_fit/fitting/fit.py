@@ -7,7 +7,6 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-import open3d as o3d
 import torch
 from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
@@ -19,8 +18,10 @@ from ..garment_classes import CLASSES, LABELS
 from ..garments.generate import garment_mesh, pose_mesh
 from ..garments.model import load_garment_model
 from ..garments.precision import network_precision
+from ..garments.reconstruct import best_stored_code
 from ..outfit import GarmentFit, Outfit
 from ..scans import read_scan
+from ..wardrobe.fields import MeshDistance
 from . import segment
 from .losses import BodyTerms
 from .recipe import Recipe, load_recipe
@@ -75,17 +76,10 @@ def best_prototype(model, body, state, samples: GarmentSamples) -> np.ndarray:
     with torch.no_grad():
         shape, pose = state.shape(), state.pose()
         surface, free = samples.unpose(body, shape, pose, state.translation, model.pose_kind)
-        points = torch.cat([surface, free]).float()[None]
+        points = torch.cat([surface, free]).float()
         target = torch.cat([torch.zeros(len(surface)), torch.as_tensor(samples.free_distance, dtype=torch.float32)])
         clusters = model.clusters(body, shape).float()
-        candidates = [model.latent.mean] + list(model.latent.prototypes.values())
-        costs = []
-        for z in candidates:
-            z_t = torch.as_tensor(np.asarray(z, np.float32))[None]
-            with network_precision():
-                predicted = model.garment_udf(points, body, shape, z_t, clusters=clusters)[0].float()
-            costs.append(float((predicted - target).abs().mean()))
-    return np.asarray(candidates[int(np.argmin(costs))])
+    return best_stored_code(model, body, shape, points, target, clusters)
 
 
 def surface_error_mm(model, body, state, samples: GarmentSamples) -> float:
@@ -101,9 +95,7 @@ def surface_error_mm(model, body, state, samples: GarmentSamples) -> float:
 
 def garment_metrics(mesh_vertices, mesh_faces, scan_points) -> dict:
     """Mean distances (mm) scan -> garment surface and garment -> scan points of its class."""
-    scene = o3d.t.geometry.RaycastingScene()
-    scene.add_triangles(o3d.core.Tensor(mesh_vertices.astype(np.float32)), o3d.core.Tensor(mesh_faces.astype(np.uint32)))
-    to_garment = scene.compute_distance(o3d.core.Tensor(scan_points.astype(np.float32))).numpy()
+    to_garment = MeshDistance(mesh_vertices, mesh_faces).unsigned(scan_points)
     to_scan = cKDTree(scan_points).query(mesh_vertices, workers=-1)[0]
     return {
         "scan_to_garment_mm": float(1000 * to_garment.mean()),

@@ -19,7 +19,7 @@ def fit_code(model: GarmentModel, body, shape, points, distances, iterations=300
     distances = torch.as_tensor(distances, dtype=torch.float32)
     with torch.no_grad():
         clusters = model.clusters(body, shape).float()
-    start = best_stored_code(model, body, shape, points, distances, clusters, generator) if init is None else init
+    start = best_stored_code(model, body, shape, points, distances, clusters, generator, 8192) if init is None else init
     z = torch.tensor(np.asarray(start, np.float32)[None], requires_grad=True)
     precision = torch.as_tensor(latent.precision, dtype=torch.float32)
     mean = torch.as_tensor(latent.mean, dtype=torch.float32)
@@ -38,14 +38,17 @@ def fit_code(model: GarmentModel, body, shape, points, distances, iterations=300
     return z.detach()[0].numpy().astype(np.float64)
 
 
-def best_stored_code(model, body, shape, points, distances, clusters, generator, count=8192) -> np.ndarray:
-    """The mean code or the prototype with the lowest mean |C - d| on a subset of the samples."""
-    pick = torch.randint(0, len(points), (min(count, len(points)),), generator=generator)
+def best_stored_code(model, body, shape, points, distances, clusters, generator=None, count=None) -> np.ndarray:
+    """The mean code or the prototype with the lowest mean |C - d| over the samples (or `count` of them,
+    drawn with `generator`): the starting code of every z optimisation."""
+    if count is not None and len(points) > count:
+        pick = torch.randint(0, len(points), (count,), generator=generator)
+        points, distances = points[pick], distances[pick]
     candidates = [model.latent.mean] + list(model.latent.prototypes.values())
     costs = []
     with torch.no_grad(), network_precision():
         for code in candidates:
             z = torch.as_tensor(np.asarray(code, np.float32))[None]
-            predicted = model.garment_udf(points[pick][None], body, shape, z, clusters=clusters)[0].float()
-            costs.append(float((predicted - distances[pick]).abs().mean()))
+            predicted = model.garment_udf(points[None], body, shape, z, clusters=clusters)[0].float()
+            costs.append(float((predicted - distances).abs().mean()))
     return np.asarray(candidates[int(np.argmin(costs))])

@@ -96,6 +96,12 @@ def euler_characteristic(vertices, faces) -> int:
     return int(len(np.unique(faces)) - len(edges) + len(faces))
 
 
+def shell_genus(vertices, faces) -> int:
+    """Genus of the largest piece: the thin closed shell around an open surface with L boundary loops has L - 1."""
+    vertices, faces = largest_component(vertices, faces)
+    return (2 - euler_characteristic(vertices, faces)) // 2
+
+
 def taubin_smooth(vertices, faces, iterations=6, keep_boundary=True):
     """Non-shrinking smoothing; boundary vertices stay where the cut put them (on their isolines)."""
     mesh = trimesh.Trimesh(vertices, faces, process=False)
