@@ -67,7 +67,7 @@ def _one_scan(task):
     scan = scans.make_scan(body, np.random.default_rng([seed, 2, k]), scans.ScanOptions(noise=noise, holes=holes))
     name = f"scan_{k:03d}"
     write_scan_folder(os.path.join(folder, name), scan, body.name, seed=[seed, 2, k])
-    colours = render.LABEL_COLORS[np.minimum(scan.labels, 5)]
+    colours = render.label_colors(scan.labels)
     drawable = render.Drawable(scan.vertices, scan.faces, vertex_colors=colours)
     tile = render.hstack([render.render([drawable], view, 240) for view in ("front", "back")])
     record = {"name": name, "outfit": [[g["class"], g["type"]] for g in scan.outfit], "vertices": len(scan.vertices)}

@@ -112,7 +112,7 @@ class Outfit:
         drawables = [fit]
         if scan is not None:
             vertices, faces, labels = scan
-            colours = render.LABEL_COLORS[np.minimum(labels, 5)] if labels is not None else None
+            colours = render.label_colors(labels) if labels is not None else None
             drawables.insert(0, [render.Drawable(vertices, faces, color=render.PALETTE["scan"], vertex_colors=colours, point_radius_px=1.2)])
         # Views are taken in the canonical frame, so the scan's frame is undone for rendering.
         to_canonical = np.linalg.inv(self.to_scan)

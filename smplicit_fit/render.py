@@ -26,6 +26,15 @@ LABEL_COLORS = np.array(
     dtype=np.uint8,
 )
 
+
+
+def label_colors(labels: np.ndarray) -> np.ndarray:
+    """Per-vertex colours (N, 3) of scan labels; ignored vertices (255: a pedestal, noise) in the scan grey."""
+    colors = LABEL_COLORS[np.minimum(labels, len(LABEL_COLORS) - 1)]
+    colors[labels == 255] = PALETTE["scan"]
+    return colors
+
+
 VIEWS = {  # view name -> direction the camera looks along
     "front": np.array([0.0, 0.0, -1.0]),
     "back": np.array([0.0, 0.0, 1.0]),

@@ -97,7 +97,7 @@ def _tile(scan, outfit, height=260):
     def canonical(v):
         return v @ to_canonical[:3, :3].T + to_canonical[:3, 3]
 
-    colours = render.LABEL_COLORS[np.minimum(scan.labels, 5)]
+    colours = render.label_colors(scan.labels)
     scan_view = [render.Drawable(scan.points, scan.faces, vertex_colors=colours)]
     fit_view = [render.Drawable(canonical(outfit.body_vertices), outfit.body_faces, color=render.PALETTE["skin"])]
     fit_view += [render.Drawable(canonical(g.vertices), g.faces, color=render.PALETTE[g.cls]) for g in outfit.garments]

@@ -27,9 +27,11 @@ from .losses import BodyTerms
 from .recipe import Recipe, load_recipe
 from .stages import STAGES, GarmentSamples, joint_targets
 from .state import FitState
+from .support import support_top
 from .target import ScanTarget
 
 MIN_HEIGHT, MAX_HEIGHT = 0.9, 2.6  # metres: what can be fitted as a standing person
+SUPPORT_GAP = 0.01  # metres above a support's top that are left out with it (its top surface's noise)
 
 
 @dataclass
@@ -42,6 +44,7 @@ class FitContext:
     reports: list = field(default_factory=list)
     flip_scan: bool = False  # set by the global stage when the scan's detected up axis was upside down
     check_samples: dict = field(default_factory=dict)  # class -> GarmentSamples for the start/end surface error
+    support: np.ndarray | None = None  # (V,) bool: scan vertices on a pedestal or floor, left out of the fit
     start_errors: dict = field(default_factory=dict)
 
 
@@ -124,6 +127,7 @@ def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=No
     target = ScanTarget.from_scan(scan, recipe.max_points, seed)
     if len(scan.points) > recipe.max_points:
         notes.append(f"{len(scan.points)} points: fitted on {recipe.max_points} of them (seed {seed})")
+    target, support = without_support(scan, target, notes)
     joint_info = None
     if joints:
         named = read_joints(joints) if isinstance(joints, str) else joints
@@ -131,7 +135,8 @@ def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=No
         canonical = {k: to_canonical[:3, :3] @ v + to_canonical[:3, 3] for k, v in named.items()}
         joint_info = joint_targets(body, canonical)
     state = FitState.start(body)
-    context = FitContext(recipe, seed, BodyTerms(body, target, joint_info, shape_mean=body.default_shape()[0]), notes=notes)
+    context = FitContext(recipe, seed, BodyTerms(body, target, joint_info, shape_mean=body.default_shape()[0]), notes=notes,
+                         support=support)
 
     labelled = target.labels is not None
     if not labelled:
@@ -156,6 +161,19 @@ def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=No
         refined = segment.relabel_by_models(body, state, target, target.labels, context.models)
         target = target.with_labels(refined)
     return _assemble(body, state, target, scan, context, recipe, seed, started)
+
+
+def without_support(scan, target, notes):
+    """The target without a pedestal or floor patch under the person, and which scan vertices were on it."""
+    top = support_top(target.points)
+    if top is None:
+        return target, None
+    keep = target.points[:, 1] >= top + SUPPORT_GAP
+    support = scan.points[:, 1] < top + SUPPORT_GAP
+    height = top - float(target.points[:, 1].min())
+    notes.append(f"a support under the person (pedestal or floor, {height:.2f} m tall, {int(support.sum())} vertices) was left "
+                 "out of the fit; its vertices are labelled 255 in labels.npy")
+    return target.subset(keep), support
 
 
 def _turn_over(scan, target, state, context):
@@ -248,6 +266,8 @@ def _assemble(body, state, target, scan, context, recipe, seed, started) -> Outf
                                canonical.vertices, canonical.faces, model.pose_kind, metrics))
     # Labels in the scan's own vertex order: the nearest fitting point's label.
     labels = target.labels[cKDTree(target.points).query(scan.points, workers=-1)[1]] if target.labels is not None else None
+    if labels is not None and context.support is not None:
+        labels[context.support] = 255
     info = {
         "recipe": recipe.name,
         "stages": [dict(r) for r in context.reports],

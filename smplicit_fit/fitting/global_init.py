@@ -1,7 +1,8 @@
 """Global initialisation: which way the person faces (any yaw, either way up), where they stand and how tall
 they are, before any gradient stage. A derivative-free search with nlopt: multi-start over yaw for both
 up-axis hypotheses, then BOBYQA on (yaw, translation, height) from the best starts, minimising a trimmed
-two-way Chamfer distance between the scan and the body in its rest pose."""
+two-way Chamfer distance between the scan and the body in its rest pose, the soles kept on the scan's floor.
+Front and back, which that cost barely tells apart, are decided by the way the scan's toes point."""
 from dataclasses import dataclass
 
 import nlopt
@@ -25,6 +26,39 @@ class GlobalFit:
 
 
 FLIP_MARGIN = 0.8  # a flipped hypothesis wins only when its cost is below this share of the upright one's
+FEET_HEIGHT = 0.12  # metres above the soles: the body's feet, where the scan's toes are looked for
+SOLE_HEIGHT = 0.04  # the scan's soles: its points this close to the floor near the feet
+SOLE_SLACK = 0.04  # metres the placement may lift or sink the soles from the scan's floor (shoe soles, noise)
+MIN_TOE_REACH = 0.02  # metres from ankles to soles below which the feet do not tell the way a person faces
+
+
+def toe_direction(scan: np.ndarray, vertices: np.ndarray, lateral: np.ndarray) -> np.ndarray | None:
+    """Horizontal vector from the scan's ankles to its soles, averaged over both feet (split along the
+    body's `lateral` axis) and looked for around the placed body's feet: the toes point forwards. A person's
+    silhouette is nearly the same from the front and from behind; the feet are not, and they are rarely
+    covered. None when the scan shows too little there to tell."""
+    floor = vertices[:, 1].min()
+    feet = vertices[vertices[:, 1] < floor + FEET_HEIGHT]
+    lo, hi = feet.min(0) - 0.1, feet.max(0) + 0.1
+    lo[1], hi[1] = floor - 0.05, floor + 0.2
+    near = scan[np.all((scan > lo) & (scan < hi), axis=1)]
+    if len(near) < 50:
+        return None
+    side = (near - feet.mean(0)) @ lateral > 0
+    directions = []
+    for foot in (near[side], near[~side]):
+        if len(foot) < 20:
+            continue
+        base = foot[:, 1].min()  # each foot's own sole: one may be lifted
+        soles = foot[foot[:, 1] < base + SOLE_HEIGHT]
+        ankles = foot[(foot[:, 1] > base + 0.10) & (foot[:, 1] < base + 0.18)]
+        if len(soles) >= 10 and len(ankles) >= 10:
+            directions.append(soles.mean(0) - ankles.mean(0))
+    if not directions:
+        return None
+    direction = np.mean(directions, axis=0)
+    direction[1] = 0.0
+    return direction if np.linalg.norm(direction) > MIN_TOE_REACH else None
 
 
 def trimmed_chamfer(a_tree: cKDTree, a: np.ndarray, b: np.ndarray, keep: float = 0.85) -> float:
@@ -60,7 +94,8 @@ def _arm_search(body, rest, best, cost_of, joint_index):
 
 
 def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60, seed: int = 0) -> GlobalFit:
-    """Best rigid placement and height of `body` for scan points (N, 3) in the canonical frame (y up)."""
+    """Best rigid placement and height of `body` for scan points (N, 3) in the canonical frame (y up), its
+    soles on the scan's floor (a pedestal under the person is to be removed before)."""
     rng = np.random.default_rng(seed)
     scan = points[rng.choice(len(points), min(3000, len(points)), replace=False)]
     scan_tree = cKDTree(scan)
@@ -82,9 +117,11 @@ def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60
             vertices = body.forward(shape, pose).vertices[0].numpy()[vertex_pick]
         return shape, vertices
 
+    def rotation_of(yaw, flip):
+        return Rotation.from_rotvec([0.0, yaw, 0.0]) * (Rotation.from_rotvec([np.pi, 0, 0]) if flip else Rotation.identity())
+
     def placed(yaw, flip, height, offset=None):
-        rotation = Rotation.from_rotvec([0.0, yaw, 0.0]) * (Rotation.from_rotvec([np.pi, 0, 0]) if flip else Rotation.identity())
-        shape, vertices = posed(height, rotation)
+        shape, vertices = posed(height, rotation_of(yaw, flip))
         if offset is None:  # feet on the scan's floor, centred on it
             offset = np.array([
                 np.median(scan[:, 0]) - np.median(vertices[:, 0]),
@@ -92,7 +129,7 @@ def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60
                 np.median(scan[:, 2]) - np.median(vertices[:, 2]),
             ])
         counter["n"] += 1
-        return trimmed_chamfer(scan_tree, scan, vertices + offset), offset, shape, rotation
+        return trimmed_chamfer(scan_tree, scan, vertices + offset), offset, shape, rotation_of(yaw, flip)
 
     # Height: the body's height is close to linear in its height phenotype; two probes invert it.
     if height_index is not None:
@@ -123,27 +160,49 @@ def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60
         counter["n"] += 1
         return trimmed_chamfer(scan_tree, scan, vertices + best.translation)
 
-    best = None
-    for cost, yaw, flip, offset in candidates[:3]:
+    def refine(yaw, flip, offset):
         x0 = np.array([yaw, *offset, height0])
 
-        def objective(x, grad, flip=flip):
+        def objective(x, grad):
             return placed(x[0], flip, x[4], x[1:4])[0]
 
         opt = nlopt.opt(nlopt.LN_BOBYQA, 5)
         opt.set_min_objective(objective)
-        opt.set_lower_bounds((x0 + np.array([-0.6, -0.3, -0.3, -0.3, -0.3])).tolist())
-        opt.set_upper_bounds((x0 + np.array([0.6, 0.3, 0.3, 0.3, 0.3])).tolist())
-        opt.set_initial_step([0.15, 0.03, 0.03, 0.03, 0.05])
+        # The soles stay within SOLE_SLACK of the scan's floor: left free, a trimmed Chamfer would rather
+        # shrink the body and float it mid-scan, its head and feet counted among the trimmed outliers.
+        reach = np.array([0.6, 0.3, SOLE_SLACK, 0.3, 0.3])
+        opt.set_lower_bounds((x0 - reach).tolist())
+        opt.set_upper_bounds((x0 + reach).tolist())
+        opt.set_initial_step([0.15, 0.03, 0.01, 0.03, 0.05])
         opt.set_maxeval(evaluations)
         try:
-            x = opt.optimize(x0.tolist())
+            x = np.asarray(opt.optimize(x0.tolist()))
         except nlopt.RoundoffLimited:
             x = x0
-        x = np.asarray(x)
-        final, _, shape, rotation = placed(x[0], flip, x[4], x[1:4])
-        if best is None or final < best.cost:
-            best = GlobalFit(rotation.as_rotvec(), np.asarray(x[1:4]), shape[0].numpy().astype(np.float64), None, final, flip, 0)
+        return placed(x[0], flip, x[4], x[1:4])[0], x
+
+    cost, x, flip = min((refine(yaw, flip, offset) + (flip,) for _, yaw, flip, offset in candidates[:3]), key=lambda r: r[0])
+    # Front or back: the best placement and the same turned round, each refined; the feet tell them apart
+    # where the scan shows them, the Chamfer cost elsewhere.
+    turned = placed(x[0] + np.pi, flip, x[4])[1]
+    hypotheses = [(cost, x, flip), refine(x[0] + np.pi, flip, turned) + (flip,)]
+    shape = base_shape.clone()
+    if height_index is not None:
+        shape[0, height_index] = float(np.clip(x[4], 0.0, 1.0))
+    pose = rest.clone()
+    pose[0, 0] = torch.as_tensor(rotation_of(x[0], flip).as_rotvec(), dtype=pose.dtype)
+    with torch.no_grad():
+        vertices = body.forward(shape, pose).vertices[0].numpy() + x[1:4]
+    upright_frame = np.diag([1.0, -1.0, -1.0]) if flip else np.eye(3)  # the toes are looked for with the feet down
+    lateral = rotation_of(x[0], False).apply([1.0, 0.0, 0.0])
+    toes = toe_direction(points @ upright_frame, vertices @ upright_frame, lateral)
+    if toes is not None:
+        toes = toes @ upright_frame
+        cost, x, flip = max(hypotheses, key=lambda h: float(rotation_of(h[1][0], h[2]).apply([0.0, 0.0, 1.0]) @ toes))
+    else:
+        cost, x, flip = min(hypotheses, key=lambda h: h[0])
+    final, _, shape, rotation = placed(x[0], flip, x[4], x[1:4])
+    best = GlobalFit(rotation.as_rotvec(), np.asarray(x[1:4]), shape[0].numpy().astype(np.float64), None, final, flip, 0)
     best.pose = _arm_search(body, rest, best, lambda arms: placed_with(arms), JOINT_INDEX).numpy()[0]
     best.evaluations = counter["n"]
     return best

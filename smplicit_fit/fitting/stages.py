@@ -3,6 +3,7 @@ import time
 
 import numpy as np
 import torch
+from torch.nn.utils import parametrize
 
 from ..body import JOINT_INDEX
 from ..garments.precision import network_precision
@@ -219,7 +220,9 @@ def run_garments(stage: Stage, state, target, context, progress=None) -> StageRe
                 terms.update(context.body_terms(state, skin_terms, rng, 2000))
         return losses.weighted_sum(terms, stage.weights), terms
 
-    report = optimise(stage, groups, evaluate, lambda i, l: progress and progress(stage.name, i, stage.iterations, l))
+    # The networks' weight-normalised weights are fixed during a fit: computed once, not every iteration.
+    with parametrize.cached():
+        report = optimise(stage, groups, evaluate, lambda i, l: progress and progress(stage.name, i, stage.iterations, l))
     state.free(())
     return report
 

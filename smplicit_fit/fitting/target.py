@@ -45,6 +45,11 @@ class ScanTarget:
     def with_labels(self, labels: np.ndarray) -> "ScanTarget":
         return ScanTarget(self.points, self.normals, labels, self.tree, self.colors)
 
+    def subset(self, keep: np.ndarray) -> "ScanTarget":
+        points = self.points[keep]
+        return ScanTarget(points, self.normals[keep], None if self.labels is None else self.labels[keep], cKDTree(points),
+                          None if self.colors is None else self.colors[keep])
+
     def rotated(self, rotation: np.ndarray) -> "ScanTarget":
         points = self.points @ rotation.T
         return ScanTarget(points, self.normals @ rotation.T, self.labels, cKDTree(points), self.colors)

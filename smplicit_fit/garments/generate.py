@@ -3,6 +3,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import torch
+from torch.nn.utils import parametrize
 
 from .extract import extract_mesh
 from .model import GarmentModel
@@ -34,7 +35,7 @@ def udf_function(model: GarmentModel, body, shape: torch.Tensor, z: torch.Tensor
 
 
 def tighten_shell(model: GarmentModel, body, shape, z, vertices: np.ndarray, level: float, steps: int = 2,
-                  chunk: int = 65536, max_step: float | None = None) -> np.ndarray:
+                  chunk: int = 65536, max_step: float | None = None, bf16: bool | None = None) -> np.ndarray:
     """Move shell vertices along the field's gradient onto the `level` set (a Newton step on the distance):
     the shell marching cubes finds at t_d sits t_d off the garment; this brings both sides closer."""
     with torch.no_grad():
@@ -45,7 +46,8 @@ def tighten_shell(model: GarmentModel, body, shape, z, vertices: np.ndarray, lev
     for _ in range(steps):
         for start in range(0, len(out), chunk):
             points = torch.as_tensor(out[start : start + chunk])[None].requires_grad_(True)
-            value = model.decoder(points, bias, z_cut, z_style)
+            with network_precision(bf16):
+                value = model.decoder(points, bias, z_cut, z_style).float()
             (gradient,) = torch.autograd.grad(value.sum(), points)
             gradient = gradient[0]
             step = ((value[0] - level) / gradient.square().sum(-1).clamp_min(0.25))[:, None] * gradient
@@ -70,10 +72,11 @@ def garment_mesh(model: GarmentModel, body, shape: torch.Tensor, z, resolution: 
     close to the garment."""
     lo, hi = model.box(body, shape)
     level = max(model.threshold, 0.8 * float((hi - lo).max()) / resolution)
-    extracted = extract_mesh(udf_function(model, body, shape, z, bf16), lo, hi, level, resolution=resolution)
-    vertices, faces = extracted.vertices, extracted.faces
-    if tighten and len(vertices):
-        vertices = tighten_shell(model, body, shape, z, vertices, model.threshold / 3, max_step=0.5 * level)
+    with parametrize.cached():  # the weight-normalised weights, computed once for all evaluations
+        extracted = extract_mesh(udf_function(model, body, shape, z, bf16), lo, hi, level, resolution=resolution)
+        vertices, faces = extracted.vertices, extracted.faces
+        if tighten and len(vertices):
+            vertices = tighten_shell(model, body, shape, z, vertices, model.threshold / 3, max_step=0.5 * level, bf16=bf16)
     if model.cls == "shoes" and len(faces):
         right_v, right_f = mirror_x(vertices, faces)
         faces = np.concatenate([faces, right_f + len(vertices)])

@@ -152,6 +152,7 @@ class GarmentModel(torch.nn.Module):
         if record.get("latent"):
             model.latent = LatentSpace.from_dict(record["latent"])
         model.eval()
+        model.requires_grad_(False)  # loaded models are evaluated: fitting optimises codes, never the weights
         return model
 
 

@@ -47,9 +47,13 @@ class GarmentDecoder(nn.Module):
             h = torch.relu(points.float() @ self.point_matrix().float().T + bias.float()[:, None, :])
         h = torch.relu(self.point_out(h))
         style = self.style_net(z_style)
-        n = points.shape[1]
-        features = torch.cat([style[:, None, :].expand(-1, n, -1), h, z_cut[:, None, :].expand(-1, n, -1)], dim=-1)
-        return self.trunk(features)[..., 0]
+        # The trunk's first layer on [style, h, z_cut]: the code columns are the same for every point of a
+        # garment, so they are applied once per garment (exactly what the concatenation computes).
+        first = self.trunk[0]
+        weight, n_style = first.weight, style.shape[-1]
+        per_code = style @ weight[:, :n_style].T + z_cut @ weight[:, n_style + h.shape[-1] :].T + first.bias
+        x = torch.relu(h @ weight[:, n_style : n_style + h.shape[-1]].T + per_code[:, None, :])
+        return self.trunk[2:](x)[..., 0]
 
 
 class CutEncoder(nn.Module):
