@@ -10,6 +10,7 @@ import time
 
 import numpy as np
 import torch
+from torch.nn.utils import parametrize
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from common import write_result  # noqa: E402
@@ -40,7 +41,8 @@ def main():
         times, evaluations = [], 0
         for _ in range(args.repeats):
             start = time.perf_counter()
-            mesh = extract_mesh(field, lo, hi, model.threshold, resolution=args.resolution)
+            with parametrize.cached():  # as garment_mesh evaluates: weight-normalised weights computed once
+                mesh = extract_mesh(field, lo, hi, model.threshold, resolution=args.resolution)
             times.append(time.perf_counter() - start)
             evaluations = mesh.evaluations
         entry = {"prototype": name, "median_s": float(np.median(times)), "evaluations": evaluations, "faces": int(len(mesh.faces)),

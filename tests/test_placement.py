@@ -64,19 +64,22 @@ def test_pedestal_points_are_left_out_and_reported(example):
     assert len(notes) == 1 and "support" in notes[0]
 
 
-@pytest.mark.parametrize("yaw", [0.0, np.pi, 0.5 * np.pi])
-def test_placement_faces_the_way_the_toes_point(anny_body, example, yaw):
-    """Front and back give nearly the same silhouette; the placement must still face the way the scan does."""
-    points = Rotation.from_rotvec([0.0, yaw, 0.0]).apply(example.points)
+@pytest.mark.parametrize("yaw,upside_down", [(0.0, False), (np.pi, False), (0.5 * np.pi, True), (2.66, True)])
+def test_placement_faces_the_way_the_toes_point(anny_body, example, yaw, upside_down):
+    """Front and back give nearly the same silhouette; the placement must still face the way the scan does,
+    also when the file has the person upside down."""
+    turn = Rotation.from_rotvec([0.0, yaw, 0.0]) * (Rotation.from_rotvec([np.pi, 0.0, 0.0]) if upside_down else Rotation.identity())
+    points = turn.apply(example.points)
     fit = global_fit(anny_body, points, starts=12, evaluations=40)
     facing = Rotation.from_rotvec(fit.orientation).apply([0.0, 0.0, 1.0])
-    expected = Rotation.from_rotvec([0.0, yaw, 0.0]).apply([0.0, 0.0, 1.0])
-    assert not fit.flipped
+    expected = turn.apply([0.0, 0.0, 1.0])
+    assert fit.flipped == upside_down
     assert facing @ expected > np.cos(np.radians(35))
     # Soles on the scan's floor: the body is neither shrunk nor floated into the middle of the scan.
     pose = torch.as_tensor(fit.pose)[None].clone()
     pose[0, 0] = torch.as_tensor(fit.orientation)
     with torch.no_grad():
         vertices = anny_body.forward(torch.as_tensor(fit.shape)[None], pose).vertices[0].numpy() + fit.translation
-    assert abs(vertices[:, 1].min() - points[:, 1].min()) < 0.05
+    soles = (vertices[:, 1].max() - points[:, 1].max()) if upside_down else (vertices[:, 1].min() - points[:, 1].min())
+    assert abs(soles) < 0.05
     assert abs(np.ptp(vertices[:, 1]) - np.ptp(points[:, 1])) < 0.12

@@ -122,12 +122,10 @@ def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60
 
     def placed(yaw, flip, height, offset=None):
         shape, vertices = posed(height, rotation_of(yaw, flip))
-        if offset is None:  # feet on the scan's floor, centred on it
-            offset = np.array([
-                np.median(scan[:, 0]) - np.median(vertices[:, 0]),
-                scan[:, 1].min() - vertices[:, 1].min(),
-                np.median(scan[:, 2]) - np.median(vertices[:, 2]),
-            ])
+        if offset is None:  # feet on the scan's floor (its ceiling when upside down), centred on it
+            soles = scan[:, 1].max() - vertices[:, 1].max() if flip else scan[:, 1].min() - vertices[:, 1].min()
+            offset = np.array([np.median(scan[:, 0]) - np.median(vertices[:, 0]), soles,
+                               np.median(scan[:, 2]) - np.median(vertices[:, 2])])
         counter["n"] += 1
         return trimmed_chamfer(scan_tree, scan, vertices + offset), offset, shape, rotation_of(yaw, flip)
 
@@ -194,7 +192,7 @@ def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60
     with torch.no_grad():
         vertices = body.forward(shape, pose).vertices[0].numpy() + x[1:4]
     upright_frame = np.diag([1.0, -1.0, -1.0]) if flip else np.eye(3)  # the toes are looked for with the feet down
-    lateral = rotation_of(x[0], False).apply([1.0, 0.0, 0.0])
+    lateral = upright_frame @ rotation_of(x[0], flip).apply([1.0, 0.0, 0.0])  # the body's left, feet down
     toes = toe_direction(points @ upright_frame, vertices @ upright_frame, lateral)
     if toes is not None:
         toes = toes @ upright_frame
