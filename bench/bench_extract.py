@@ -49,7 +49,8 @@ def main():
                  "voxel_mm": 1000 * mesh.voxel}
         if not args.no_dense and cls == args.classes.split(",")[0]:
             start = time.perf_counter()
-            dense = dense_extract(field, lo, hi, model.threshold, resolution=args.resolution)
+            with parametrize.cached():
+                dense = dense_extract(field, lo, hi, model.threshold, resolution=args.resolution)
             entry["dense_s"] = time.perf_counter() - start
             entry["dense_evaluations"] = dense.evaluations
             entry["speedup"] = entry["dense_s"] / entry["median_s"]

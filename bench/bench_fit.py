@@ -8,9 +8,11 @@
 3. Automatic segmentation of unlabelled scans: share of vertices labelled as in the ground truth (>= 85%).
 
 Run: python bench/bench_fit.py [--scans 6] [--robust 20] [--segment 4] [--seed 0] [--data SCANS]
+A part given a count of 0 is not run; its rows are kept from the previous bench/results/fit.json.
 """
 import argparse
 import dataclasses
+import json
 import os
 import sys
 import tempfile
@@ -107,6 +109,16 @@ def main():
         result["segment"].append({"name": os.path.basename(folder), "accuracy": accuracy, "fitted": [g.cls for g in outfit.garments]})
         print(f"segment {os.path.basename(folder)}: {accuracy:.1%} of vertices labelled as in the truth", flush=True)
 
+    # A part run with a count of 0 keeps that part of the previous result file (said so in the JSON), so the
+    # three parts can be measured one at a time.
+    previous_path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results", "fit.json")
+    if os.path.exists(previous_path):
+        with open(previous_path) as handle:
+            previous = json.load(handle)
+        carried = [part for part in ("scans", "robust", "segment") if not result[part] and previous.get(part)]
+        for part in carried:
+            result[part] = previous[part]
+        result["carried_over"] = carried
     summary = {}
     for recipe in ("scan", "scan-fast"):
         rows = [r[recipe] for r in result["scans"]]

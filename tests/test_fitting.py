@@ -58,11 +58,17 @@ def test_outfit_folder_validates_and_reloads(fitted, scan_folder, tmp_path):
 
 
 def test_same_seed_same_outfit(scan_folder, fitted):
+    """Same seed, same outfit, up to float rounding: threaded BLAS may round a sum differently with the
+    buffers' memory alignment, which differs from one call to the next in a long-lived process (seen:
+    1e-4 rad in a joint after 150 iterations). Another seed moves the fit by far more than that."""
     again = fit_scan(str(scan_folder / "scan.ply"), recipe=TINY, seed=0)
-    assert np.allclose(again.shape, fitted.shape, atol=1e-6)
-    assert np.allclose(again.pose, fitted.pose, atol=1e-6)
+    other = fit_scan(str(scan_folder / "scan.ply"), recipe=TINY, seed=1)
+    same = np.abs(np.asarray(again.pose) - np.asarray(fitted.pose)).max()
+    different = np.abs(np.asarray(other.pose) - np.asarray(fitted.pose)).max()
+    assert np.allclose(again.shape, fitted.shape, atol=1e-4)
+    assert same < 2e-3 and different > 10 * same
     for a, b in zip(again.garments, fitted.garments):
-        assert np.allclose(a.z, b.z, atol=1e-6)
+        assert np.allclose(a.z, b.z, atol=2e-3)
 
 
 def test_unlabelled_scan_is_segmented(scan_folder):

@@ -140,13 +140,16 @@ def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=No
 
     labelled = target.labels is not None
     if not labelled:
-        context.body_terms = BodyTerms(body, target.with_labels(np.full(len(target.points), LABELS["upper"], np.uint8)),
+        # Until the scan is segmented every point may be skin: the robust skin term pulls the body towards the
+        # scan, the inside term keeps it under the clothes. (Counting every point as cloth instead leaves the
+        # body free to shrink inside the scan: 50-80 mm vertex error on wardrobe scans against 10-25 mm.)
+        context.body_terms = BodyTerms(body, target.with_labels(np.full(len(target.points), LABELS["skin"], np.uint8)),
                                        joint_info, shape_mean=body.default_shape()[0])
     segmented = False
     for stage in recipe.stages:
         if stage.kind == "garments" and not context.models:
             if not labelled and not segmented:
-                target = _segment(body, state, target, scan, context)
+                target = _segment(body, state, target, context, models, garments)
                 segmented = True
             _choose_garments(body, state, target, context, garments, models)
             if not context.models:
@@ -196,10 +199,20 @@ def _turn_over(scan, target, state, context):
     return scan, target.rotated(half_turn)
 
 
-def _segment(body, state, target, scan, context):
+def _segment(body, state, target, context, models=None, garments=None):
     labels, notes = segment.segment_scan(body, state, target, colors=target.colors)
     context.notes.append("the scan has no labels: segmented it from the fitted body (labels.npy)")
     context.notes.extend(notes)
+    asked = [c for c in ("pants", "skirt") if c in (garments or ())]
+    if len(asked) == 1:  # the user said which lower garment it is
+        labels[np.isin(labels, [LABELS["pants"], LABELS["skirt"]])] = LABELS[asked[0]]
+        errors = {}
+    else:
+        labels, errors = segment.lower_garment_by_models(body, state, target, labels, np.random.default_rng([context.seed, 11]),
+                                                         models=models)
+    if errors:
+        chosen = min(errors, key=errors.get)
+        context.notes.append(f"lower garment taken as {chosen}: " + ", ".join(f"{c} model {e:.1f} mm" for c, e in errors.items()))
     target = target.with_labels(labels)
     context.body_terms = BodyTerms(body, target, context.body_terms.joints, context.body_terms.shape_mean)
     return target

@@ -120,12 +120,13 @@ def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60
     def rotation_of(yaw, flip):
         return Rotation.from_rotvec([0.0, yaw, 0.0]) * (Rotation.from_rotvec([np.pi, 0, 0]) if flip else Rotation.identity())
 
-    def placed(yaw, flip, height, offset=None):
+    def placed(yaw, flip, height, shift=(0.0, 0.0, 0.0)):
+        """Cost, translation, shape and rotation of the body turned by (yaw, flip) at `height`, its feet on the
+        scan's floor (its ceiling when upside down) and centred on the scan, then moved by `shift`."""
         shape, vertices = posed(height, rotation_of(yaw, flip))
-        if offset is None:  # feet on the scan's floor (its ceiling when upside down), centred on it
-            soles = scan[:, 1].max() - vertices[:, 1].max() if flip else scan[:, 1].min() - vertices[:, 1].min()
-            offset = np.array([np.median(scan[:, 0]) - np.median(vertices[:, 0]), soles,
-                               np.median(scan[:, 2]) - np.median(vertices[:, 2])])
+        soles = scan[:, 1].max() - vertices[:, 1].max() if flip else scan[:, 1].min() - vertices[:, 1].min()
+        offset = np.array([np.median(scan[:, 0]) - np.median(vertices[:, 0]), soles,
+                           np.median(scan[:, 2]) - np.median(vertices[:, 2])]) + shift
         counter["n"] += 1
         return trimmed_chamfer(scan_tree, scan, vertices + offset), offset, shape, rotation_of(yaw, flip)
 
@@ -158,8 +159,9 @@ def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60
         counter["n"] += 1
         return trimmed_chamfer(scan_tree, scan, vertices + best.translation)
 
-    def refine(yaw, flip, offset):
-        x0 = np.array([yaw, *offset, height0])
+    def refine(yaw, flip):
+        """BOBYQA over (yaw, shift from the anchored placement, height) from a start; (cost, x)."""
+        x0 = np.array([yaw, 0.0, 0.0, 0.0, height0])
 
         def objective(x, grad):
             return placed(x[0], flip, x[4], x[1:4])[0]
@@ -179,18 +181,17 @@ def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60
             x = x0
         return placed(x[0], flip, x[4], x[1:4])[0], x
 
-    cost, x, flip = min((refine(yaw, flip, offset) + (flip,) for _, yaw, flip, offset in candidates[:3]), key=lambda r: r[0])
+    cost, x, flip = min((refine(yaw, flip) + (flip,) for _, yaw, flip, _ in candidates[:3]), key=lambda r: r[0])
     # Front or back: the best placement and the same turned round, each refined; the feet tell them apart
     # where the scan shows them, the Chamfer cost elsewhere.
-    turned = placed(x[0] + np.pi, flip, x[4])[1]
-    hypotheses = [(cost, x, flip), refine(x[0] + np.pi, flip, turned) + (flip,)]
+    hypotheses = [(cost, x, flip), refine(x[0] + np.pi, flip) + (flip,)]
     shape = base_shape.clone()
     if height_index is not None:
         shape[0, height_index] = float(np.clip(x[4], 0.0, 1.0))
     pose = rest.clone()
     pose[0, 0] = torch.as_tensor(rotation_of(x[0], flip).as_rotvec(), dtype=pose.dtype)
     with torch.no_grad():
-        vertices = body.forward(shape, pose).vertices[0].numpy() + x[1:4]
+        vertices = body.forward(shape, pose).vertices[0].numpy() + placed(x[0], flip, x[4], x[1:4])[1]
     upright_frame = np.diag([1.0, -1.0, -1.0]) if flip else np.eye(3)  # the toes are looked for with the feet down
     lateral = upright_frame @ rotation_of(x[0], flip).apply([1.0, 0.0, 0.0])  # the body's left, feet down
     toes = toe_direction(points @ upright_frame, vertices @ upright_frame, lateral)
@@ -199,8 +200,8 @@ def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60
         cost, x, flip = max(hypotheses, key=lambda h: float(rotation_of(h[1][0], h[2]).apply([0.0, 0.0, 1.0]) @ toes))
     else:
         cost, x, flip = min(hypotheses, key=lambda h: h[0])
-    final, _, shape, rotation = placed(x[0], flip, x[4], x[1:4])
-    best = GlobalFit(rotation.as_rotvec(), np.asarray(x[1:4]), shape[0].numpy().astype(np.float64), None, final, flip, 0)
+    final, translation, shape, rotation = placed(x[0], flip, x[4], x[1:4])
+    best = GlobalFit(rotation.as_rotvec(), translation, shape[0].numpy().astype(np.float64), None, final, flip, 0)
     best.pose = _arm_search(body, rest, best, lambda arms: placed_with(arms), JOINT_INDEX).numpy()[0]
     best.evaluations = counter["n"]
     return best

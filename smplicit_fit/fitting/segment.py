@@ -1,9 +1,10 @@
 """Segmenting an unlabelled scan into skin and garment classes, from a body fitted inside it.
 
 A scan point is skin where it lies on the body; otherwise it belongs to the garment class of the body part
-it covers (trunk and arms: upper; legs: pants, or skirt where cloth bridges between the legs; feet:
-shoes; top and back of the head: hair). Where the scan has colours, points coloured like the confidently
-bare points are counted as skin too. Garment models refine this afterwards (`relabel_by_models`).
+it covers (trunk and arms: upper; legs: the lower garment; feet: shoes; top and back of the head: hair).
+Where the scan has colours, points coloured like the confidently bare points are counted as skin too.
+Whether the lower garment is pants or a skirt, the two garment models decide (`lower_garment_by_models`);
+after the garment fit, the models refine the labels (`relabel_by_models`).
 """
 import numpy as np
 import torch
@@ -11,8 +12,11 @@ from scipy.spatial import cKDTree
 
 from ..body import JOINT_INDEX, PART_INDEX, PART_NAMES
 from ..garment_classes import LABELS
+from ..garments.model import load_garment_model
 from ..garments.precision import network_precision
+from ..garments.reconstruct import fit_code
 from .losses import vertex_normals
+from .stages import GarmentSamples
 
 SKIN_OFFSET = 0.007  # metres: points closer to the fitted body than this are taken as skin
 PART_CLASS = {
@@ -34,22 +38,6 @@ def body_offsets(body, state, points: np.ndarray):
     return offset, body.part_labels[nearest]
 
 
-def bridges_between_legs(body, state, points: np.ndarray, labels: np.ndarray) -> bool:
-    """Whether cloth spans the gap between the thighs below the crotch (a skirt, not pants)."""
-    with torch.no_grad():
-        canonical = body.unpose_points(torch.as_tensor(points, dtype=body.dtype)[None], state.shape(), state.pose(),
-                                       state.translation, kind="a_star")[0].numpy()
-        joints = body.canonical_output(state.shape(), "a_star").joints[0].numpy()
-    hip_y = joints[JOINT_INDEX["left_hip"], 1]
-    knee_y = joints[JOINT_INDEX["left_knee"], 1]
-    legs = labels == LABELS["pants"]
-    # In front of or behind the thighs, not in the gap between them, where loose trouser legs also reach.
-    off_the_legs = np.abs(canonical[:, 2] - joints[JOINT_INDEX["left_hip"], 2]) > 0.06
-    between = legs & off_the_legs & (np.abs(canonical[:, 0]) < 0.035) & (canonical[:, 1] < hip_y - 0.15) & (canonical[:, 1] > knee_y)
-    # A skirt's panels cover about a twentieth of its surface there; loose trouser fronts a few points.
-    return int(between.sum()) > max(30, 0.03 * int(legs.sum()))
-
-
 def segment_scan(body, state, target, colors=None):
     """Labels (N,) for the target's points and notes on what was decided."""
     offset, parts = body_offsets(body, state, target.points)
@@ -59,9 +47,6 @@ def segment_scan(body, state, target, colors=None):
     if colors is not None:
         labels = _skin_by_colour(labels, colors, offset)
         notes.append("used scan colours to tell skin from cloth")
-    if bridges_between_legs(body, state, target.points, labels):
-        labels[labels == LABELS["pants"]] = LABELS["skirt"]
-        notes.append("cloth bridges the legs: lower garment taken as a skirt")
     # The face stays bare: hair is only what covers the top and back of the head.
     face = (parts == PART_INDEX["head"]) & (labels == LABELS["hair"]) & _is_face(body, state, target.points)
     labels[face] = LABELS["skin"]
@@ -114,6 +99,37 @@ def relabel_by_models(body, state, target, labels, models, margin=0.004):
     explained = (best_value < model_threshold(models) + margin) & (offset > SKIN_OFFSET * 0.6)
     out[explained] = best_class[explained]
     return out
+
+
+def lower_garment_by_models(body, state, target, labels, rng, iterations=40, limit=3000, models=None):
+    """Pants or a skirt: the class whose model, its code briefly fitted (paper Eq. 5 with z free), explains
+    the scan's lower-garment points and the free space around them best. Shorts and mini skirts, flared
+    skirts and wide trousers are alike in where they cover the body; only their shapes tell them apart.
+
+    Returns the labels with every lower-garment point given that class, and {class: mean error in mm}."""
+    lower = np.isin(labels, [LABELS["pants"], LABELS["skirt"]])
+    if lower.sum() < 200:
+        return labels, {}
+    errors = {}
+    with torch.no_grad():
+        shape, pose = state.shape(), state.pose()
+    for cls in ("pants", "skirt"):
+        model = (models or {}).get(cls) or load_garment_model(cls)
+        relabelled = labels.copy()
+        relabelled[lower] = LABELS[cls]
+        samples = GarmentSamples(target.with_labels(relabelled), cls, rng, 1.0, limit=limit)
+        with torch.no_grad():
+            surface, free = samples.unpose(body, shape, pose, state.translation, model.pose_kind)
+        points = torch.cat([surface, free]).float()
+        distances = torch.cat([torch.zeros(len(surface)), torch.as_tensor(samples.free_distance, dtype=torch.float32)])
+        z = fit_code(model, body, shape.float(), points, distances, iterations=iterations, points_per_step=2048,
+                     seed=int(rng.integers(1 << 31)))
+        with torch.no_grad(), network_precision():
+            predicted = model.garment_udf(points[None], body, shape.float(), torch.as_tensor(z, dtype=torch.float32)[None])[0].float()
+        errors[cls] = float(1000 * (predicted - distances).abs().mean())
+    out = labels.copy()
+    out[lower] = LABELS[min(errors, key=errors.get)]
+    return out, errors
 
 
 def model_threshold(models):
