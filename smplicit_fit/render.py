@@ -10,6 +10,8 @@ import numpy as np
 import trimesh
 from PIL import Image, ImageDraw
 
+from .garment_classes import IGNORE_LABEL
+
 # Colours per garment class and skin, also used for labelled scans (index = label value).
 PALETTE = {
     "skin": (226, 186, 160),
@@ -27,11 +29,10 @@ LABEL_COLORS = np.array(
 )
 
 
-
 def label_colors(labels: np.ndarray) -> np.ndarray:
     """Per-vertex colours (N, 3) of scan labels; ignored vertices (255: a pedestal, noise) in the scan grey."""
     colors = LABEL_COLORS[np.minimum(labels, len(LABEL_COLORS) - 1)]
-    colors[labels == 255] = PALETTE["scan"]
+    colors[labels == IGNORE_LABEL] = PALETTE["scan"]
     return colors
 
 

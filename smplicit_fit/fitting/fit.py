@@ -14,7 +14,7 @@ from scipy.spatial.transform import Rotation
 from .. import __version__
 from ..body import FITTING_JOINTS, load_body_model
 from ..errors import InputError
-from ..garment_classes import CLASSES, LABELS
+from ..garment_classes import CLASSES, IGNORE_LABEL, LABELS
 from ..garments.generate import garment_mesh, pose_mesh
 from ..garments.model import load_garment_model
 from ..garments.precision import network_precision
@@ -77,10 +77,8 @@ def check_person(scan) -> None:
 def best_prototype(model, body, state, samples: GarmentSamples) -> np.ndarray:
     """The stored code (mean or a prototype) that explains the garment's samples best: the starting code."""
     with torch.no_grad():
-        shape, pose = state.shape(), state.pose()
-        surface, free = samples.unpose(body, shape, pose, state.translation, model.pose_kind)
-        points = torch.cat([surface, free]).float()
-        target = torch.cat([torch.zeros(len(surface)), torch.as_tensor(samples.free_distance, dtype=torch.float32)])
+        shape = state.shape()
+        points, target = samples.canonical_targets(body, shape, state.pose(), state.translation, model.pose_kind)
         clusters = model.clusters(body, shape).float()
     return best_stored_code(model, body, shape, points, target, clusters)
 
@@ -280,7 +278,7 @@ def _assemble(body, state, target, scan, context, recipe, seed, started) -> Outf
     # Labels in the scan's own vertex order: the nearest fitting point's label.
     labels = target.labels[cKDTree(target.points).query(scan.points, workers=-1)[1]] if target.labels is not None else None
     if labels is not None and context.support is not None:
-        labels[context.support] = 255
+        labels[context.support] = IGNORE_LABEL
     info = {
         "recipe": recipe.name,
         "stages": [dict(r) for r in context.reports],

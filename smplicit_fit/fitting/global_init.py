@@ -107,15 +107,16 @@ def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60
     scan_height = float(np.ptp(scan[:, 1]))
     counter = {"n": 0}
 
-    def posed(height, rotation: Rotation, arms=None):
+    def posed(height, rotation: Rotation, arms=None, every_vertex=False):
+        """Shape and vertices (the cost's sample of them, or all) of the body at `height`, turned by `rotation`."""
         shape = base_shape.clone()
         if height_index is not None:
             shape[0, height_index] = float(np.clip(height, 0.0, 1.0))
         pose = rest.clone() if arms is None else arms.clone()
         pose[0, 0] = torch.as_tensor(rotation.as_rotvec(), dtype=pose.dtype)
         with torch.no_grad():
-            vertices = body.forward(shape, pose).vertices[0].numpy()[vertex_pick]
-        return shape, vertices
+            vertices = body.forward(shape, pose).vertices[0].numpy()
+        return shape, vertices if every_vertex else vertices[vertex_pick]
 
     def rotation_of(yaw, flip):
         return Rotation.from_rotvec([0.0, yaw, 0.0]) * (Rotation.from_rotvec([np.pi, 0, 0]) if flip else Rotation.identity())
@@ -185,15 +186,10 @@ def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60
     # Front or back: the best placement and the same turned round, each refined; the feet tell them apart
     # where the scan shows them, the Chamfer cost elsewhere.
     hypotheses = [(cost, x, flip), refine(x[0] + np.pi, flip) + (flip,)]
-    shape = base_shape.clone()
-    if height_index is not None:
-        shape[0, height_index] = float(np.clip(x[4], 0.0, 1.0))
-    pose = rest.clone()
-    pose[0, 0] = torch.as_tensor(rotation_of(x[0], flip).as_rotvec(), dtype=pose.dtype)
-    with torch.no_grad():
-        vertices = body.forward(shape, pose).vertices[0].numpy() + placed(x[0], flip, x[4], x[1:4])[1]
+    _, translation, _, rotation = placed(x[0], flip, x[4], x[1:4])
+    vertices = posed(x[4], rotation, every_vertex=True)[1] + translation
     upright_frame = np.diag([1.0, -1.0, -1.0]) if flip else np.eye(3)  # the toes are looked for with the feet down
-    lateral = upright_frame @ rotation_of(x[0], flip).apply([1.0, 0.0, 0.0])  # the body's left, feet down
+    lateral = upright_frame @ rotation.apply([1.0, 0.0, 0.0])  # the body's left, feet down
     toes = toe_direction(points @ upright_frame, vertices @ upright_frame, lateral)
     if toes is not None:
         toes = toes @ upright_frame

@@ -118,10 +118,7 @@ def lower_garment_by_models(body, state, target, labels, rng, iterations=40, lim
         relabelled = labels.copy()
         relabelled[lower] = LABELS[cls]
         samples = GarmentSamples(target.with_labels(relabelled), cls, rng, 1.0, limit=limit)
-        with torch.no_grad():
-            surface, free = samples.unpose(body, shape, pose, state.translation, model.pose_kind)
-        points = torch.cat([surface, free]).float()
-        distances = torch.cat([torch.zeros(len(surface)), torch.as_tensor(samples.free_distance, dtype=torch.float32)])
+        points, distances = samples.canonical_targets(body, shape, pose, state.translation, model.pose_kind)
         z = fit_code(model, body, shape.float(), points, distances, iterations=iterations, points_per_step=2048,
                      seed=int(rng.integers(1 << 31)))
         with torch.no_grad(), network_precision():

@@ -143,6 +143,13 @@ class GarmentSamples:
         unposed = body.unpose_points(torch.as_tensor(points, dtype=body.dtype)[None], shape, pose, translation, kind=kind)[0]
         return unposed[: len(self.surface)], unposed[len(self.surface) :]
 
+    def canonical_targets(self, body, shape, pose, translation, kind):
+        """All samples unposed (N, 3) float32 with the distances (N,) the garment should have there."""
+        with torch.no_grad():
+            surface, free = self.unpose(body, shape, pose, translation, kind)
+        distances = torch.cat([torch.zeros(len(surface)), torch.as_tensor(self.free_distance, dtype=torch.float32)])
+        return torch.cat([surface, free]).float(), distances
+
 
 def run_garments(stage: Stage, state, target, context, progress=None) -> StageReport:
     """Eq. 5 for all garments jointly; the body is re-unposed every iteration only if it is free."""
