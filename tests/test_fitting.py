@@ -7,6 +7,7 @@ import sys
 
 import numpy as np
 import pytest
+import torch
 
 from smplicit_fit.fitting.fit import fit_scan
 from smplicit_fit.fitting.recipe import load_recipe
@@ -58,17 +59,15 @@ def test_outfit_folder_validates_and_reloads(fitted, scan_folder, tmp_path):
 
 
 def test_same_seed_same_outfit(scan_folder, fitted):
-    """Same seed, same outfit, up to float rounding: threaded BLAS may round a sum differently with the
-    buffers' memory alignment, which differs from one call to the next in a long-lived process (seen:
-    1e-4 rad in a joint after 150 iterations). Another seed moves the fit by far more than that."""
+    """Same seed, same numbers to the last bit (a one-rounding difference grows to 1e-3 in a code within a
+    stage, so only exact equality tells reproducible from not); another seed gives another fit."""
     again = fit_scan(str(scan_folder / "scan.ply"), recipe=TINY, seed=0)
     other = fit_scan(str(scan_folder / "scan.ply"), recipe=TINY, seed=1)
-    same = np.abs(np.asarray(again.pose) - np.asarray(fitted.pose)).max()
-    different = np.abs(np.asarray(other.pose) - np.asarray(fitted.pose)).max()
-    assert np.allclose(again.shape, fitted.shape, atol=1e-4)
-    assert same < 2e-3 and different > 10 * same
+    assert np.array_equal(again.shape, fitted.shape) and np.array_equal(again.pose, fitted.pose)
     for a, b in zip(again.garments, fitted.garments):
-        assert np.allclose(a.z, b.z, atol=2e-3)
+        assert np.array_equal(a.z, b.z)
+    assert np.abs(np.asarray(other.pose) - np.asarray(fitted.pose)).max() > 1e-3
+    assert not torch.are_deterministic_algorithms_enabled()  # the caller's setting is back
 
 
 def test_unlabelled_scan_is_segmented(scan_folder):

@@ -68,7 +68,7 @@ def test_tiny_model_overfits_one_garment():
         optimizer.zero_grad()
         loss.backward()
         optimizer.step()
-        errors.append(float(loss))
+        errors.append(float(loss.detach()))
     assert errors[0] > 0.01
     assert np.mean(errors[-20:]) < 0.004  # mean error below 4 mm
 

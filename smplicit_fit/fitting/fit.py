@@ -13,6 +13,7 @@ from scipy.spatial.transform import Rotation
 
 from .. import __version__
 from ..body import FITTING_JOINTS, load_body_model
+from ..determinism import deterministic_kernels
 from ..errors import InputError
 from ..garment_classes import CLASSES, IGNORE_LABEL, LABELS
 from ..garments.generate import garment_mesh, pose_mesh
@@ -114,6 +115,11 @@ def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=No
     (stage name, iteration, iterations, loss) for display. models: class -> GarmentModel to use instead of the
     shipped ones.
     """
+    with deterministic_kernels():
+        return _fit_scan(scan_path, scan, recipe, garments, labels, joints, up, units, seed, body_spec, progress, models)
+
+
+def _fit_scan(scan_path, scan, recipe, garments, labels, joints, up, units, seed, body_spec, progress, models) -> Outfit:
     started = time.perf_counter()
     torch.manual_seed(seed)
     recipe = recipe if isinstance(recipe, Recipe) else load_recipe(recipe)

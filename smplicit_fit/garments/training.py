@@ -14,6 +14,7 @@ import numpy as np
 import torch
 
 from ..body import load_body_model
+from ..determinism import deterministic_kernels
 from ..garment_classes import CLASSES
 from .clusters import select_clusters
 from .model import CLUSTERS, LATENT_DIMS, GarmentModel, LatentSpace
@@ -208,6 +209,11 @@ def calibrate_threshold(trainer: Trainer, codes: np.ndarray, quantile: float = 0
 
 def train(recipe: TrainingRecipe, data_dir: str, out_dir: str, seed: int, on_step=None, device: str = "cpu") -> GarmentModel:
     """Train (or resume from out_dir/checkpoint.pt) and write out_dir/<class>.pt, log.jsonl and loss.png."""
+    with deterministic_kernels():
+        return _train(recipe, data_dir, out_dir, seed, on_step, device)
+
+
+def _train(recipe, data_dir, out_dir, seed, on_step, device) -> GarmentModel:
     cfg = recipe.train
     torch.set_num_threads(cfg.threads)
     os.makedirs(out_dir, exist_ok=True)
