@@ -35,7 +35,7 @@ def udf_function(model: GarmentModel, body, shape: torch.Tensor, z: torch.Tensor
 
 
 def tighten_shell(model: GarmentModel, body, shape, z, vertices: np.ndarray, level: float, steps: int = 2,
-                  chunk: int = 65536, max_step: float | None = None, bf16: bool | None = None) -> np.ndarray:
+                  chunk: int = 8192, max_step: float | None = None, bf16: bool | None = None) -> np.ndarray:
     """Move shell vertices along the field's gradient onto the `level` set (a Newton step on the distance):
     the shell marching cubes finds at t_d sits t_d off the garment; this brings both sides closer."""
     with torch.no_grad():

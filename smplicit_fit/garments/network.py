@@ -5,6 +5,7 @@ point encoding (3K) -> 128 -> 256; z_cut concatenated raw; trunk (128 + 256 + |z
 256 -> 128 -> 1. The point branch's first layer acts linearly on the K offsets p - v_k, so it equals
 A p + c(beta) with A the sum of its 3-column blocks and c(beta) = b - sum_k W_k v_k(beta): c is computed
 once per body and each point costs a 3-wide product however large K is (exactly, not approximately).
+ReLUs act in place: on CPU the activations' memory traffic, not the products, bounds a batch of points.
 """
 import torch
 from torch import nn
@@ -19,12 +20,12 @@ class GarmentDecoder(nn.Module):
     def __init__(self, n_clusters: int, cut_dim: int, style_dim: int, widths=(312, 312, 256, 128)):
         super().__init__()
         self.n_clusters, self.cut_dim, self.style_dim = n_clusters, cut_dim, style_dim
-        self.style_net = nn.Sequential(_linear(style_dim, 128), nn.ReLU(), _linear(128, 128), nn.ReLU())
+        self.style_net = nn.Sequential(_linear(style_dim, 128), nn.ReLU(True), _linear(128, 128), nn.ReLU(True))
         self.point_in = _linear(3 * n_clusters, 128)
         self.point_out = _linear(128, 256)
         layers, n_in = [], 128 + 256 + cut_dim
         for width in widths:
-            layers += [_linear(n_in, width), nn.ReLU()]
+            layers += [_linear(n_in, width), nn.ReLU(True)]
             n_in = width
         layers.append(_linear(n_in, 1))
         self.trunk = nn.Sequential(*layers)
@@ -44,15 +45,15 @@ class GarmentDecoder(nn.Module):
         The first layer always runs in float32, also under bfloat16 autocast: coordinates in bfloat16 would
         be rounded to millimetres."""
         with torch.autocast(points.device.type, enabled=False):
-            h = torch.relu(points.float() @ self.point_matrix().float().T + bias.float()[:, None, :])
-        h = torch.relu(self.point_out(h))
+            h = torch.relu_(points.float() @ self.point_matrix().float().T + bias.float()[:, None, :])
+        h = torch.relu_(self.point_out(h))
         style = self.style_net(z_style)
         # The trunk's first layer on [style, h, z_cut]: the code columns are the same for every point of a
         # garment, so they are applied once per garment (exactly what the concatenation computes).
         first = self.trunk[0]
         weight, n_style = first.weight, style.shape[-1]
         per_code = style @ weight[:, :n_style].T + z_cut @ weight[:, n_style + h.shape[-1] :].T + first.bias
-        x = torch.relu(h @ weight[:, n_style : n_style + h.shape[-1]].T + per_code[:, None, :])
+        x = torch.relu_(h @ weight[:, n_style : n_style + h.shape[-1]].T + per_code[:, None, :])
         return self.trunk[2:](x)[..., 0]
 
 
