@@ -76,9 +76,11 @@ def _skin_by_colour(labels, colors, offset):
     return out
 
 
-def relabel_by_models(body, state, target, labels, models, margin=0.004):
-    """Where a garment model places its surface on a point, and the body does not, the point is that
-    garment's: the classes whose model explains a point best win ("which model explains a point best")."""
+def relabel_by_models(body, state, target, labels, models, margin=0.006):
+    """Where a garment model places its surface on a point, the point is that garment's: the class whose
+    model explains a point best wins ("which model explains a point best"). Points on the fitted body count
+    too: a tight top lies within SKIN_OFFSET of a body fitted on it, and only the garment model tells it
+    from skin (share of vertices as in the truth, median: bench scans 0-3 68 % -> 73 %, scans 4-7 73.5 % -> 74.3 %)."""
     offset, _ = body_offsets(body, state, target.points)
     best_class = np.full(len(labels), 255, np.uint8)
     best_value = np.full(len(labels), np.inf)
@@ -96,7 +98,7 @@ def relabel_by_models(body, state, target, labels, models, margin=0.004):
             best_value[better] = values[better]
             best_class[better] = LABELS[cls]
     out = labels.copy()
-    explained = (best_value < model_threshold(models) + margin) & (offset > SKIN_OFFSET * 0.6)
+    explained = (best_value < model_threshold(models) + margin) & (offset > -SKIN_OFFSET)
     out[explained] = best_class[explained]
     return out
 
