@@ -11,7 +11,8 @@ import torch
 
 @contextlib.contextmanager
 def deterministic_kernels():
-    """Deterministic torch kernels inside the block (warn-only, for an op that has none); the caller's setting after."""
+    """Deterministic torch kernels inside the block or decorated function (warn-only, for an op that has
+    none); the caller's setting after."""
     enabled = torch.are_deterministic_algorithms_enabled()
     warn_only = torch.is_deterministic_algorithms_warn_only_enabled()
     torch.use_deterministic_algorithms(True, warn_only=True)

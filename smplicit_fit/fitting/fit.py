@@ -107,6 +107,7 @@ def garment_metrics(mesh_vertices, mesh_faces, scan_points) -> dict:
     }
 
 
+@deterministic_kernels()
 def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=None, joints=None, up=None, units=None,
              seed: int = 0, body_spec: str = "anny", progress=None, models=None) -> Outfit:
     """Fit body and garments to a scan file (or an already read `scan`); returns the Outfit.
@@ -115,11 +116,6 @@ def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=No
     (stage name, iteration, iterations, loss) for display. models: class -> GarmentModel to use instead of the
     shipped ones.
     """
-    with deterministic_kernels():
-        return _fit_scan(scan_path, scan, recipe, garments, labels, joints, up, units, seed, body_spec, progress, models)
-
-
-def _fit_scan(scan_path, scan, recipe, garments, labels, joints, up, units, seed, body_spec, progress, models) -> Outfit:
     started = time.perf_counter()
     torch.manual_seed(seed)
     recipe = recipe if isinstance(recipe, Recipe) else load_recipe(recipe)

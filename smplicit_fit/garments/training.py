@@ -207,13 +207,9 @@ def calibrate_threshold(trainer: Trainer, codes: np.ndarray, quantile: float = 0
     return float(np.quantile(np.concatenate(values), quantile))
 
 
+@deterministic_kernels()
 def train(recipe: TrainingRecipe, data_dir: str, out_dir: str, seed: int, on_step=None, device: str = "cpu") -> GarmentModel:
     """Train (or resume from out_dir/checkpoint.pt) and write out_dir/<class>.pt, log.jsonl and loss.png."""
-    with deterministic_kernels():
-        return _train(recipe, data_dir, out_dir, seed, on_step, device)
-
-
-def _train(recipe, data_dir, out_dir, seed, on_step, device) -> GarmentModel:
     cfg = recipe.train
     torch.set_num_threads(cfg.threads)
     os.makedirs(out_dir, exist_ok=True)
