@@ -70,13 +70,21 @@ def test_same_seed_same_outfit(scan_folder, fitted):
     assert not torch.are_deterministic_algorithms_enabled()  # the caller's setting is back
 
 
-def test_unlabelled_scan_is_segmented(scan_folder):
+@pytest.mark.parametrize("segment_stages", [0, 2])
+def test_unlabelled_scan_is_segmented(scan_folder, segment_stages):
+    """Without a segment stage the first garment stage segments the scan; a second one replaces the
+    first's labels and notes."""
     scan = read_scan(str(scan_folder / "scan.ply"))
     truth = scan.labels.copy()
-    outfit = fit_scan(scan=dataclasses.replace(scan, labels=None), recipe=TINY, seed=0)
+    recipe = load_recipe(TINY)
+    segment = next(s for s in recipe.stages if s.kind == "segment")
+    others = [s for s in recipe.stages if s.kind != "segment"]
+    recipe.stages = others[:2] + [segment] * segment_stages + others[2:]
+    outfit = fit_scan(scan=dataclasses.replace(scan, labels=None), recipe=recipe, seed=0)
     assert outfit.labels is not None and len(outfit.labels) == len(truth)
     assert np.mean(outfit.labels == truth) > 0.7
-    assert any("segmented" in note for note in outfit.info["notes"])
+    assert sum("segmented" in note for note in outfit.info["notes"]) == 1
+    assert [s["kind"] for s in outfit.info["stages"]].count("segment") == segment_stages
 
 
 def test_awkward_scans_still_fit(scan_folder, tmp_path):

@@ -20,7 +20,7 @@ def test_shipped_recipes_load(name):
 
 def test_fast_recipe_does_about_half_the_work():
     def work(recipe):
-        return sum(s.iterations * s.points for s in recipe.stages if s.kind != "global")
+        return sum(s.iterations * s.points for s in recipe.stages if s.kind in ("body", "garments"))
 
     assert 0.3 < work(load_recipe("scan-fast")) / work(load_recipe("scan")) < 0.6
 

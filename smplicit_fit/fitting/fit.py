@@ -26,7 +26,7 @@ from ..wardrobe.fields import MeshDistance
 from . import segment
 from .losses import BodyTerms
 from .recipe import Recipe, load_recipe
-from .stages import STAGES, GarmentSamples, joint_targets
+from .stages import STAGES, GarmentSamples, StageReport, joint_targets
 from .state import FitState
 from .support import support_top
 from .target import ScanTarget
@@ -47,6 +47,7 @@ class FitContext:
     check_samples: dict = field(default_factory=dict)  # class -> GarmentSamples for the start/end surface error
     support: np.ndarray | None = None  # (V,) bool: scan vertices on a pedestal or floor, left out of the fit
     start_errors: dict = field(default_factory=dict)
+    segment_notes: list = field(default_factory=list)  # the latest segmentation's notes (also in `notes`)
 
 
 def read_joints(path: str) -> dict:
@@ -147,6 +148,15 @@ def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=No
                                        joint_info, shape_mean=body.default_shape()[0])
     segmented = False
     for stage in recipe.stages:
+        if stage.kind == "segment":
+            if not labelled:  # a labelled scan keeps its labels
+                started_stage = time.perf_counter()
+                target = _segment(body, state, target, context, models, garments)
+                segmented = True
+                context.reports.append(StageReport(name=stage.name, kind=stage.kind, iterations=0, first_loss=None,
+                                                   final_loss=None, terms=_label_shares(target.labels),
+                                                   seconds=time.perf_counter() - started_stage))
+            continue
         if stage.kind == "garments" and not context.models:
             if not labelled and not segmented:
                 target = _segment(body, state, target, context, models, garments)
@@ -199,10 +209,16 @@ def _turn_over(scan, target, state, context):
     return scan, target.rotated(half_turn)
 
 
+def _label_shares(labels) -> dict:
+    """Share of the fitted points per label, for the segment stage's report."""
+    return {name: float(np.mean(labels == value)) for name, value in LABELS.items() if np.any(labels == value)}
+
+
 def _segment(body, state, target, context, models=None, garments=None):
+    """Labels for an unlabelled target from the body fitted so far. A later segment stage replaces an earlier
+    one's labels and notes: each body stage in between fits the body under the clothes better."""
     labels, notes = segment.segment_scan(body, state, target, colors=target.colors)
-    context.notes.append("the scan has no labels: segmented it from the fitted body (labels.npy)")
-    context.notes.extend(notes)
+    notes = ["the scan has no labels: segmented it from the fitted body (labels.npy)"] + notes
     asked = [c for c in ("pants", "skirt") if c in (garments or ())]
     if len(asked) == 1:  # the user said which lower garment it is
         labels[np.isin(labels, [LABELS["pants"], LABELS["skirt"]])] = LABELS[asked[0]]
@@ -212,7 +228,10 @@ def _segment(body, state, target, context, models=None, garments=None):
                                                          models=models)
     if errors:
         chosen = min(errors, key=errors.get)
-        context.notes.append(f"lower garment taken as {chosen}: " + ", ".join(f"{c} model {e:.1f} mm" for c, e in errors.items()))
+        scores = ", ".join(f"{c} model {e:.1f} mm" for c, e in errors.items())
+        notes.append(f"lower garment taken as {chosen} (median error: {scores})")
+    context.notes[:] = [note for note in context.notes if note not in context.segment_notes] + notes
+    context.segment_notes = notes
     target = target.with_labels(labels)
     context.body_terms = BodyTerms(body, target, context.body_terms.joints, context.body_terms.shape_mean)
     return target

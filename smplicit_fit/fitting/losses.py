@@ -63,11 +63,7 @@ class BodyTerms:
         if weights.get("inside", 0) > 0:
             sample = torch.as_tensor(rng.integers(0, len(vertices), min(n_points, len(vertices))))
             outside = self.target.signed_offsets(vertices[sample])
-            import os
-            if os.environ.get("SQ_INSIDE"):
-                terms["inside"] = CM2 * torch.relu(outside).square().mean()
-            else:
-                terms["inside"] = CM2 * geman_mcclure(torch.relu(outside), self.robust_scale).mean()
+            terms["inside"] = CM2 * geman_mcclure(torch.relu(outside), self.robust_scale).mean()
         if weights.get("coverage", 0) > 0:
             sample = torch.as_tensor(rng.integers(0, len(vertices), min(n_points, len(vertices))))
             _, index = self.target.tree.query(vertices[sample].detach().cpu().numpy(), workers=-1)

@@ -11,7 +11,7 @@ from ..config import load_toml
 from ..errors import InputError
 from ..resources import recipe_path
 
-STAGE_KINDS = ("global", "body", "garments")
+STAGE_KINDS = ("global", "body", "segment", "garments")
 FREE_PARAMETERS = ("orientation", "translation", "shape", "pose", "z")
 BODY_TERMS = ("skin", "inside", "garment_attract", "coverage", "joints", "pose_prior", "shape_prior")
 GARMENT_TERMS = ("surface", "free_space", "latent", "pose_prior", "skin", "inside")
@@ -21,7 +21,7 @@ SCHEDULES = ("constant", "linear", "cosine")
 @dataclass
 class Stage:
     name: str
-    kind: str  # global | body | garments
+    kind: str  # global | body | segment (unlabelled scans: label them from the body fitted so far) | garments
     free: list[str] = field(default_factory=list)
     iterations: int = 100
     lr: float = 0.02

@@ -19,6 +19,15 @@ from .losses import vertex_normals
 from .stages import GarmentSamples
 
 SKIN_OFFSET = 0.007  # metres: points closer to the fitted body than this are taken as skin
+# metres: feet whose scan points lie a median of less than this outside the fitted feet are bare. A shoe
+# adds its sole and upper over most of the foot; a bare foot, fitted well or badly, scatters around zero
+# (saved fits of the bench scans: bare feet -0.8 to 2.0 mm, shoes 9 to 16 mm).
+SHOE_MIN_OFFSET = 0.005
+# A forearm with fewer of its points than this labelled upper before the garment fit is bare: the upper
+# model's surface may not claim it afterwards. Sleeves end above the elbow or near the wrist; a fitted
+# sleeve that reaches the wrist over a bare forearm is the model's guess, not the scan's (saved fits of
+# bench scans 0-7: long sleeves 0.60-0.75 of the forearm before the garment fit, short ones 0.01-0.29).
+SLEEVE_MIN_SHARE = 0.4
 PART_CLASS = {
     "torso": "upper", "neck": "upper", "upperarm_l": "upper", "upperarm_r": "upper", "lowerarm_l": "upper",
     "lowerarm_r": "upper", "upperleg_l": "pants", "upperleg_r": "pants", "lowerleg_l": "pants", "lowerleg_r": "pants",
@@ -43,7 +52,7 @@ def segment_scan(body, state, target, colors=None):
     offset, parts = body_offsets(body, state, target.points)
     part_class = np.array([LABELS[PART_CLASS[name]] for name in PART_NAMES], dtype=np.uint8)[parts]
     labels = np.where(offset < SKIN_OFFSET, LABELS["skin"], part_class).astype(np.uint8)
-    notes = []
+    labels, notes = bare_feet(labels, part_class == LABELS["shoes"], offset)
     if colors is not None:
         labels = _skin_by_colour(labels, colors, offset)
         notes.append("used scan colours to tell skin from cloth")
@@ -51,6 +60,18 @@ def segment_scan(body, state, target, colors=None):
     face = (parts == PART_INDEX["head"]) & (labels == LABELS["hair"]) & _is_face(body, state, target.points)
     labels[face] = LABELS["skin"]
     return labels, notes
+
+
+def bare_feet(labels, feet, offset):
+    """Labels with the feet (a mask) made skin where their points lie too close to the fitted feet, as a
+    whole, for shoes; with a note when that was so. Taken one point at a time, a third of a bare foot's
+    points can lie beyond SKIN_OFFSET of a foot fitted under trousers."""
+    if not feet.any() or np.median(offset[feet]) >= SHOE_MIN_OFFSET:
+        return labels, []
+    out = labels.copy()
+    out[feet & (labels == LABELS["shoes"])] = LABELS["skin"]
+    return out, [f"feet taken as bare: the scan lies a median {1000 * np.median(offset[feet]):.1f} mm outside the fitted "
+                 f"feet (shoes: over {1000 * SHOE_MIN_OFFSET:.0f} mm)"]
 
 
 def _is_face(body, state, points):
@@ -80,8 +101,10 @@ def relabel_by_models(body, state, target, labels, models, margin=0.006):
     """Where a garment model places its surface on a point, the point is that garment's: the class whose
     model explains a point best wins ("which model explains a point best"). Points on the fitted body count
     too: a tight top lies within SKIN_OFFSET of a body fitted on it, and only the garment model tells it
-    from skin (share of vertices as in the truth, median: bench scans 0-3 68 % -> 73 %, scans 4-7 73.5 % -> 74.3 %)."""
-    offset, _ = body_offsets(body, state, target.points)
+    from skin (share of vertices as in the truth, median: bench scans 0-3 68 % -> 73 %, scans 4-7 73.5 % -> 74.3 %).
+    A forearm that had no sleeve before stays bare (`bare_forearms`: scans 0-7 79.3 -> 82.7 % median, where
+    it was chosen; held-out scans 8-11 better on all four, by 0.8 to 3.5 points)."""
+    offset, parts = body_offsets(body, state, target.points)
     best_class = np.full(len(labels), 255, np.uint8)
     best_value = np.full(len(labels), np.inf)
     with torch.no_grad():
@@ -100,6 +123,16 @@ def relabel_by_models(body, state, target, labels, models, margin=0.006):
     out = labels.copy()
     explained = (best_value < model_threshold(models) + margin) & (offset > -SKIN_OFFSET)
     out[explained] = best_class[explained]
+    return bare_forearms(out, labels, parts)
+
+
+def bare_forearms(labels, before, parts):
+    """Labels with each forearm made skin where its labels `before` the garment fit show no sleeve on it."""
+    out = labels.copy()
+    for name in ("lowerarm_l", "lowerarm_r"):
+        forearm = parts == PART_INDEX[name]
+        if forearm.any() and np.mean(before[forearm] == LABELS["upper"]) < SLEEVE_MIN_SHARE:
+            out[forearm & (out == LABELS["upper"])] = LABELS["skin"]
     return out
 
 
@@ -108,7 +141,7 @@ def lower_garment_by_models(body, state, target, labels, rng, iterations=40, lim
     the scan's lower-garment points and the free space around them best. Shorts and mini skirts, flared
     skirts and wide trousers are alike in where they cover the body; only their shapes tell them apart.
 
-    Returns the labels with every lower-garment point given that class, and {class: mean error in mm}."""
+    Returns the labels with every lower-garment point given that class, and {class: median error in mm}."""
     lower = np.isin(labels, [LABELS["pants"], LABELS["skirt"]])
     if lower.sum() < 200:
         return labels, {}
@@ -125,7 +158,10 @@ def lower_garment_by_models(body, state, target, labels, rng, iterations=40, lim
                      seed=int(rng.integers(1 << 31)))
         with torch.no_grad(), network_precision():
             predicted = model.garment_udf(points[None], body, shape.float(), torch.as_tensor(z, dtype=torch.float32)[None])[0].float()
-        errors[cls] = float(1000 * (predicted - distances).abs().mean())
+        # The median: bare thighs taken for cloth under a mini skirt must not decide it (saved fits of the
+        # bench scans: the mean chose pants for scan_002's mini skirt, 19.5 against 22.2 mm; the median skirt,
+        # 15.1 against 18.3; the other seven keep margins of 7 mm or more either way).
+        errors[cls] = float(1000 * (predicted - distances).abs().median())
     out = labels.copy()
     out[lower] = LABELS[min(errors, key=errors.get)]
     return out, errors
