@@ -46,7 +46,7 @@ def test_a_pedestal_is_found_at_its_top(example, height):
     floor = example.points[:, 1].min()
     points = np.concatenate([example.points, _slab(example.points, height, rng)])
     top = support_top(points)
-    assert top is not None and abs(top - floor) <= 0.041
+    assert top is not None and -0.001 <= top - floor <= 0.011  # the cut above it keeps the soles
 
 
 def test_pedestal_points_are_left_out_and_reported(example):

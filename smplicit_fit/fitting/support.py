@@ -12,6 +12,7 @@ NARROWER = 2.0  # and at least this many times that of every cross-section just 
 MAX_SUPPORT = 0.6  # metres: supports taller than this are not looked for
 ABOVE = 0.12  # metres of narrow cross-sections above the drop that confirm legs stand there
 MIN_POINTS = 10
+STEP = 0.005  # metres: the support's top is placed to within this
 
 
 def _area(points: np.ndarray, lo: float, hi: float) -> float:
@@ -38,5 +39,15 @@ def support_top(points: np.ndarray) -> float | None:
         # somewhere much narrower (legs on a slab), not just ankles above feet or a gap in a sparse scan.
         above = [_area(points, lo + k * SLICE, lo + (k + 1) * SLICE) for k in range(int(ABOVE / SLICE) + 1)]
         narrow = all(0.0 < a * NARROWER <= base for a in above)
-        return lo if narrow and min(above) * WIDER <= base else None
+        return _refined_top(points, lo, base) if narrow and min(above) * WIDER <= base else None
     return None
+
+
+def _refined_top(points: np.ndarray, lo: float, base: float) -> float:
+    """The support's top to within STEP: the lowest cross-section of SLICE height, starting in the slice
+    below `lo`, that is already narrow. `lo` itself may lie up to SLICE above the top, and a cut there takes
+    the feet of a person on a thin plinth with it (a statue's feet stand 6 cm tall on a 9 cm plinth)."""
+    for start in np.arange(lo - SLICE + STEP, lo, STEP):
+        if _area(points, start, start + SLICE) * NARROWER <= base:
+            return float(start)
+    return lo
