@@ -3,8 +3,9 @@
 A scan point is skin where it lies on the body; otherwise it belongs to the garment class of the body part
 it covers (trunk and arms: upper; legs: the lower garment; feet: shoes; top and back of the head: hair).
 Where the scan has colours, points coloured like the confidently bare points are counted as skin too.
-Whether the lower garment is pants or a skirt, the two garment models decide (`lower_garment_by_models`);
-after the garment fit, the models refine the labels (`relabel_by_models`).
+Feet are shoes only where the scan lies clearly outside them as a whole (`bare_feet`). Whether the lower
+garment is pants or a skirt, the two garment models decide (`lower_garment_by_models`); after the garment
+fit, the models refine the labels (`relabel_by_models`), except on a forearm that showed no sleeve before.
 """
 import numpy as np
 import torch
@@ -64,8 +65,8 @@ def segment_scan(body, state, target, colors=None):
 
 def bare_feet(labels, feet, offset):
     """Labels with the feet (a mask) made skin where their points lie too close to the fitted feet, as a
-    whole, for shoes; with a note when that was so. Taken one point at a time, a third of a bare foot's
-    points can lie beyond SKIN_OFFSET of a foot fitted under trousers."""
+    whole, for shoes; with a note when that was so. Taken one point at a time, a third of the points of a
+    loosely fitted bare foot can lie beyond SKIN_OFFSET."""
     if not feet.any() or np.median(offset[feet]) >= SHOE_MIN_OFFSET:
         return labels, []
     out = labels.copy()
