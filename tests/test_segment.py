@@ -1,10 +1,12 @@
-"""Segmentation of unlabelled scans: pants or skirt, decided by the garment models; bare feet or shoes."""
+"""Segmentation of unlabelled scans: pants or skirt, decided by the garment models; bare feet or shoes;
+bare forearms."""
 import numpy as np
 import pytest
 import trimesh
 from scipy.spatial import cKDTree
 
-from smplicit_fit.fitting.segment import SHOE_MIN_OFFSET, SKIN_OFFSET, bare_feet, lower_garment_by_models
+from smplicit_fit.body import PART_INDEX
+from smplicit_fit.fitting.segment import SHOE_MIN_OFFSET, SKIN_OFFSET, bare_feet, bare_forearms, lower_garment_by_models
 from smplicit_fit.fitting.state import FitState
 from smplicit_fit.fitting.target import ScanTarget
 from smplicit_fit.garment_classes import LABELS
@@ -61,9 +63,6 @@ def test_shoes_stay_shoes():
 
 
 def test_a_forearm_without_sleeve_before_the_garment_fit_stays_bare():
-    from smplicit_fit.body import PART_INDEX
-    from smplicit_fit.fitting.segment import bare_forearms
-
     parts = np.repeat([PART_INDEX["lowerarm_l"], PART_INDEX["lowerarm_r"], PART_INDEX["torso"]], 100)
     before = np.full(300, LABELS["skin"], np.uint8)
     before[100:170] = LABELS["upper"]  # the right forearm is mostly sleeve, the left had 10 stray points
