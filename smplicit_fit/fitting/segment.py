@@ -67,12 +67,13 @@ def bare_feet(labels, feet, offset):
     """Labels with the feet (a mask) made skin where their points lie too close to the fitted feet, as a
     whole, for shoes; with a note when that was so. Taken one point at a time, a third of the points of a
     loosely fitted bare foot can lie beyond SKIN_OFFSET."""
-    if not feet.any() or np.median(offset[feet]) >= SHOE_MIN_OFFSET:
+    median = np.median(offset[feet]) if feet.any() else np.inf
+    if median >= SHOE_MIN_OFFSET:
         return labels, []
     out = labels.copy()
     out[feet & (labels == LABELS["shoes"])] = LABELS["skin"]
-    return out, [f"feet taken as bare: the scan lies a median {1000 * np.median(offset[feet]):.1f} mm outside the fitted "
-                 f"feet (shoes: over {1000 * SHOE_MIN_OFFSET:.0f} mm)"]
+    return out, [f"feet taken as bare: the scan lies a median {1000 * median:.1f} mm outside the fitted feet "
+                 f"(shoes: over {1000 * SHOE_MIN_OFFSET:.0f} mm)"]
 
 
 def _is_face(body, state, points):
