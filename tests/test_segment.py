@@ -6,7 +6,8 @@ import trimesh
 from scipy.spatial import cKDTree
 
 from smplicit_fit.body import PART_INDEX
-from smplicit_fit.fitting.segment import SHOE_MIN_OFFSET, SKIN_OFFSET, bare_feet, bare_forearms, lower_garment_by_models
+from smplicit_fit.fitting.segment import (SHOE_MIN_OFFSET, SKIN_OFFSET, bare_feet, bare_forearms, fill_enclosed_skin,
+                                         lower_garment_by_models)
 from smplicit_fit.fitting.state import FitState
 from smplicit_fit.fitting.target import ScanTarget
 from smplicit_fit.garment_classes import LABELS
@@ -72,3 +73,37 @@ def test_a_forearm_without_sleeve_before_the_garment_fit_stays_bare():
     out = bare_forearms(after, before, parts)
     assert np.all(out[:100] == LABELS["skin"])
     assert np.all(out[100:] == LABELS["upper"])
+
+
+def _cylinder(height=1.0, radius=0.15, spacing=0.01):
+    """Points on an upright cylinder (a stand-in trunk), and their heights and angles."""
+    y, angle = np.meshgrid(np.arange(0, height, spacing), np.arange(0, 2 * np.pi, spacing / radius), indexing="ij")
+    points = np.stack([radius * np.cos(angle), y, radius * np.sin(angle)], -1).reshape(-1, 3)
+    return points, points[:, 1], angle.ravel()
+
+
+def test_skin_enclosed_by_one_garment_is_that_garment():
+    points, y, angle = _cylinder()
+    parts = np.full(len(points), PART_INDEX["torso"])
+    labels = np.full(len(points), LABELS["upper"], np.uint8)
+    hole = (np.abs(y - 0.5) < 0.06) & (np.abs(angle - 1.0) < 0.5)  # a tight patch taken for skin
+    labels[hole] = LABELS["skin"]
+    out = fill_enclosed_skin(labels, points, parts)
+    assert np.all(out == LABELS["upper"])
+
+    # The same patch reaching a hand is bare skin (an arm out of a sleeve).
+    parts_with_hand = parts.copy()
+    parts_with_hand[hole & (y > 0.53)] = PART_INDEX["hand_l"]
+    assert np.array_equal(fill_enclosed_skin(labels, points, parts_with_hand), labels)
+
+
+def test_skin_between_two_garment_edges_stays_skin():
+    points, y, angle = _cylinder()
+    parts = np.full(len(points), PART_INDEX["torso"])
+    midriff = np.where(y > 0.5, LABELS["upper"], LABELS["pants"]).astype(np.uint8)
+    midriff[np.abs(y - 0.5) < 0.045] = LABELS["skin"]  # a band round the trunk between top and trousers
+    assert np.array_equal(fill_enclosed_skin(midriff, points, parts), midriff)
+
+    # A band between two pieces of one label (trousers' waist taken for the top) has two edges: no hole.
+    band = np.where(np.abs(y - 0.5) < 0.045, LABELS["skin"], LABELS["upper"]).astype(np.uint8)
+    assert np.array_equal(fill_enclosed_skin(band, points, parts), band)

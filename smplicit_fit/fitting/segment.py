@@ -9,6 +9,8 @@ fit, the models refine the labels (`relabel_by_models`), except on a forearm tha
 """
 import numpy as np
 import torch
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from ..body import JOINT_INDEX, PART_INDEX, PART_NAMES
@@ -29,6 +31,14 @@ SHOE_MIN_OFFSET = 0.005
 # sleeve that reaches the wrist over a bare forearm is the model's guess, not the scan's (saved fits of
 # bench scans 0-7: long sleeves 0.60-0.75 of the forearm before the garment fit, short ones 0.01-0.29).
 SLEEVE_MIN_SHARE = 0.4
+# A patch of skin labels is a garment's if at least this share of the labels around it are that garment's,
+# and it reaches no body end (head, hands, feet): clothes have no holes but their openings, and every
+# opening leads to an end or to another garment.
+ENCLOSED_SHARE = 0.9
+BODY_ENDS = ("head", "hand_l", "hand_r", "foot_l", "foot_r")
+# ... and if it has one edge: a hole's rim is one ring, a band round the body (a bare midriff between a top
+# and trousers whose waist was taken for the top) has two (bench scans 0-6, unlabelled: both midriffs
+# two rings, every tight-garment patch one).
 PART_CLASS = {
     "torso": "upper", "neck": "upper", "upperarm_l": "upper", "upperarm_r": "upper", "lowerarm_l": "upper",
     "lowerarm_r": "upper", "upperleg_l": "pants", "upperleg_r": "pants", "lowerleg_l": "pants", "lowerleg_r": "pants",
@@ -125,7 +135,52 @@ def relabel_by_models(body, state, target, labels, models, margin=0.006):
     out = labels.copy()
     explained = (best_value < model_threshold(models) + margin) & (offset > -SKIN_OFFSET)
     out[explained] = best_class[explained]
-    return bare_forearms(out, labels, parts)
+    out = bare_forearms(out, labels, parts)
+    return fill_enclosed_skin(out, target.points, parts)
+
+
+def fill_enclosed_skin(labels, points, parts, neighbours=8, reach=0.02):
+    """Labels with every patch of skin that one garment encloses given to that garment (ENCLOSED_SHARE).
+
+    Where a tight top or tight trousers lie on a body fitted a little too large, their points fall inside
+    the body and look like skin, in patches the garment surrounds. Bare skin always reaches a body end
+    (the neckline the face, a bare arm the hand) or lies between two garment edges (a midriff). Patches are
+    the connected pieces of the skin points' neighbour graph (`neighbours` nearest points within `reach`)."""
+    rows, cols = _neighbour_pairs(points, neighbours, reach)
+    skin = labels == LABELS["skin"]
+    patch = np.where(skin, _components(len(points), rows, cols, skin[rows] & skin[cols]), -1)
+    ends = np.unique(patch[skin & np.isin(parts, [PART_INDEX[name] for name in BODY_ENDS])])
+    rim = skin[rows] & ~skin[cols]
+    rim_patch, rim_point = patch[rows[rim]], cols[rim]
+    out = labels.copy()
+    for index in np.setdiff1d(np.unique(rim_patch), ends):
+        edge = rim_point[rim_patch == index]
+        values, counts = np.unique(labels[edge], return_counts=True)
+        if counts.max() >= ENCLOSED_SHARE * counts.sum() and _ring_count(points[np.unique(edge)]) == 1:
+            out[patch == index] = values[counts.argmax()]
+    return out
+
+
+def _neighbour_pairs(points, neighbours, reach):
+    """(rows, cols): each point and its `neighbours` nearest points closer than `reach`."""
+    distance, nearest = cKDTree(points).query(points, min(neighbours + 1, len(points)), workers=-1)
+    rows = np.repeat(np.arange(len(points)), nearest.shape[1] - 1)
+    close = distance[:, 1:].ravel() < reach
+    return rows[close], nearest[:, 1:].ravel()[close]
+
+
+def _components(count, rows, cols, keep):
+    graph = coo_matrix((np.ones(keep.sum()), (rows[keep], cols[keep])), shape=(count, count))
+    return connected_components(graph, directed=False)[1]
+
+
+def _ring_count(edge_points, reach=0.03, min_share=0.1):
+    """How many separate rings the points along a patch's edge form (pieces with >= min_share of them)."""
+    if len(edge_points) < 4:
+        return 1
+    rows, cols = _neighbour_pairs(edge_points, 8, reach)
+    sizes = np.bincount(_components(len(edge_points), rows, cols, np.ones(len(rows), bool)))
+    return int(np.sum(sizes >= min_share * len(edge_points)))
 
 
 def bare_forearms(labels, before, parts):
