@@ -28,6 +28,8 @@ def add_arguments(parser):
 def _make_data(recipe, folder, jobs, progress):
     """The recipe's training garments, made once; a folder made with other settings is refused."""
     wanted = {"class": recipe.cls, "garments": recipe.data.garments, "seed": recipe.data.seed, "per_body": recipe.data.per_body}
+    if recipe.data.boundary_share:  # recorded only when used, so that folders made before it still count
+        wanted["boundary_share"] = recipe.data.boundary_share
     stamp = os.path.join(folder, "made-with.json")
     if os.path.isfile(stamp):
         with open(stamp) as handle:
@@ -39,6 +41,7 @@ def _make_data(recipe, folder, jobs, progress):
         dataset.generate_garments(
             folder, recipe.data.garments, [recipe.cls], seed=recipe.data.seed, jobs=jobs,
             garments_per_body=recipe.data.per_body, n_points=recipe.data.points, body_spec=recipe.body, on_progress=bar.update,
+            boundary_share=recipe.data.boundary_share,
         )
     with open(stamp, "w") as handle:
         json.dump(wanted, handle)

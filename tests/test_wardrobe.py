@@ -107,6 +107,25 @@ def test_distance_samples_match_brute_force():
     assert (distance < 0.005).mean() > 0.2  # many samples near the surface
 
 
+def test_boundary_samples_gather_at_the_open_edge():
+    import trimesh
+
+    from smplicit_fit.wardrobe.mesh_ops import boundary_loops
+
+    sphere = trimesh.creation.icosphere(subdivisions=3, radius=0.1)
+    keep = sphere.faces[sphere.vertices[sphere.faces].mean(1)[:, 1] < 0.03]  # a cap open at y = 0.03
+    garment = Garment("upper", "test", {}, np.asarray(sphere.vertices), keep)
+    plain = samples.distance_samples(garment, 2000, np.random.default_rng(0))
+    unchanged = samples.distance_samples(garment, 2000, np.random.default_rng(0), boundary_share=0.0)
+    assert np.array_equal(plain[0], unchanged[0])  # share 0 draws exactly what it drew before
+    points, distance = samples.distance_samples(garment, 2000, np.random.default_rng(0), boundary_share=0.3)
+    assert len(points) == 2000 and len(distance) == 2000
+    rim = garment.vertices[np.concatenate(boundary_loops(keep))]
+    to_rim = np.linalg.norm(points[:, None] - rim[None], axis=2).min(1)
+    edge, others = to_rim[-600:], to_rim[:-600]
+    assert np.median(edge) < 0.035 and np.median(edge) < 0.5 * np.median(others)
+    assert np.allclose(distance, MeshDistance(garment.vertices, keep).unsigned(points).clip(max=0.1))
+
 def test_generation_is_deterministic(tmp_path):
     runs = []
     for k, jobs in enumerate((1, 2)):

@@ -28,6 +28,7 @@ class DataConfig:
     seed: int = 1  # the wardrobe seed (training data); benchmarks hold out other seeds
     per_body: int = 8
     points: int = 50_000
+    boundary_share: float = 0.0  # share of distance samples around the garments' open edges
 
 
 @dataclass

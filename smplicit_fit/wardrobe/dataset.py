@@ -72,9 +72,10 @@ def make_garment(ctx: BodyContext, job: GarmentJob, seed: int):
     raise RuntimeError(f"garment {job.index} ({job.cls}): no valid draw in {MAX_ATTEMPTS} attempts: {notes[-1]}")
 
 
-def sample_arrays(ctx: BodyContext, garment: Garment, rng, n_points=SAMPLE_POINTS) -> dict:
+def sample_arrays(ctx: BodyContext, garment: Garment, rng, n_points=SAMPLE_POINTS, boundary_share=0.0) -> dict:
     lo, hi = catalog.region_box(ctx, garment.cls)
-    points, distance = samples.distance_samples(garment, n_points, rng, box=(lo, hi), body_vertices=ctx.vertices[garment.pose])
+    points, distance = samples.distance_samples(garment, n_points, rng, box=(lo, hi), body_vertices=ctx.vertices[garment.pose],
+                                                boundary_share=boundary_share)
     covered = samples.coverage(ctx, garment)
     occlusion = samples.occlusion_image(ctx, covered)
     return {
@@ -96,14 +97,14 @@ def sample_arrays(ctx: BodyContext, garment: Garment, rng, n_points=SAMPLE_POINT
 
 
 def _work_on_body(task):
-    body_spec, seed, body_index, jobs, out_dir, n_points = task
+    body_spec, seed, body_index, jobs, out_dir, n_points, boundary_share = task
     torch.set_num_threads(1)
     body_model = load_body_model(body_spec)
     ctx = body_for(body_model, seed, body_index)
     entries = []
     for job in jobs:
         garment, rng = make_garment(ctx, job, seed)
-        arrays = sample_arrays(ctx, garment, rng, n_points)
+        arrays = sample_arrays(ctx, garment, rng, n_points, boundary_share)
         name = f"{job.cls}/{job.index:05d}.npz"
         storage.write_npz(os.path.join(out_dir, name), arrays)
         entries.append(
@@ -152,14 +153,18 @@ def plan(n: int, classes, garments_per_body: int):
 
 
 def generate_garments(
-    out_dir, n, classes, seed=0, jobs=2, garments_per_body=8, n_points=SAMPLE_POINTS, body_spec="anny", on_progress=None
+    out_dir, n, classes, seed=0, jobs=2, garments_per_body=8, n_points=SAMPLE_POINTS, body_spec="anny", on_progress=None,
+    boundary_share=0.0,
 ):
-    """Write n garment samples under out_dir/<class>/ and an index.json; returns the index entries."""
+    """Write n garment samples under out_dir/<class>/ and an index.json; returns the index entries.
+
+    boundary_share: the share of distance samples drawn around the garments' open edges (see
+    `samples.distance_samples`)."""
     for cls in classes:
         if cls not in catalog.CATALOG:
             raise ValueError(f"unknown garment class {cls!r}; expected some of {list(catalog.CATALOG)}")
         os.makedirs(os.path.join(out_dir, cls), exist_ok=True)
-    tasks = [(body_spec, seed, b, js, out_dir, n_points) for b, js in sorted(plan(n, classes, garments_per_body).items())]
+    tasks = [(body_spec, seed, b, js, out_dir, n_points, boundary_share) for b, js in sorted(plan(n, classes, garments_per_body).items())]
     entries = []
     for result in parallel_map(_work_on_body, tasks, jobs):
         entries.extend(result)
@@ -167,5 +172,6 @@ def generate_garments(
             on_progress(len(result))
     entries.sort(key=lambda e: e["index"])
     with open(os.path.join(out_dir, "index.json"), "w") as handle:
-        json.dump({"seed": seed, "classes": list(classes), "garments_per_body": garments_per_body, "samples": entries}, handle, indent=1)
+        json.dump({"seed": seed, "classes": list(classes), "garments_per_body": garments_per_body,
+                   "boundary_share": boundary_share, "samples": entries}, handle, indent=1)
     return entries

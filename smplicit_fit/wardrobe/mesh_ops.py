@@ -80,11 +80,16 @@ def largest_component(vertices, faces):
     return compact(vertices, faces[labels == biggest])
 
 
-def boundary_loops(faces) -> list:
-    """Vertex-index lists of each boundary loop (edges used by one face), as connected components."""
+def boundary_edges(faces) -> np.ndarray:
+    """(E, 2) vertex pairs of the edges used by one face only."""
     edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
     unique, counts = np.unique(edges, axis=0, return_counts=True)
-    boundary = unique[counts == 1]
+    return unique[counts == 1]
+
+
+def boundary_loops(faces) -> list:
+    """Vertex-index lists of each boundary loop (edges used by one face), as connected components."""
+    boundary = boundary_edges(faces)
     if len(boundary) == 0:
         return []
     components = trimesh.graph.connected_components(boundary, min_len=2)

@@ -7,13 +7,14 @@ from ..body import occlusion_map
 from .body_context import BodyContext
 from .fields import MeshDistance
 from .garment import D_MAX, Garment
+from .mesh_ops import boundary_edges
 
 OCCLUSION_SIZE = 128
 # Shares of the distance samples: uniform in the class's region box, near the garment (wide), near the
 # garment (tight), and near the body within the region: the last tell the model where this garment is
 # absent although others of its class are there (no sleeves on a tank).
 SAMPLE_MIX = (0.25, 0.25, 0.35, 0.15)
-NEAR_SIGMA = {"wide": 0.02, "tight": 0.004, "body": 0.02}
+NEAR_SIGMA = {"wide": 0.02, "tight": 0.004, "body": 0.02, "boundary": 0.02}
 
 
 def sample_box(garment: Garment, margin: float = 0.08):
@@ -27,15 +28,32 @@ def surface_points(vertices, faces, count, rng):
     return trimesh.sample.sample_surface(mesh, count, seed=rng)[0]
 
 
-def distance_samples(garment: Garment, count: int, rng: np.random.Generator, box=None, body_vertices=None):
+def boundary_points(vertices, faces, count, rng):
+    """Length-uniform random points on the garment's open edges (hem, cuffs, neckline, a jacket's front)."""
+    boundary = boundary_edges(faces)
+    if len(boundary) == 0:
+        return surface_points(vertices, faces, count, rng)
+    start, end = vertices[boundary[:, 0]], vertices[boundary[:, 1]]
+    lengths = np.linalg.norm(end - start, axis=1)
+    pick = rng.choice(len(boundary), size=count, p=lengths / lengths.sum())
+    t = rng.random((count, 1))
+    return start[pick] + t * (end[pick] - start[pick])
+
+
+def distance_samples(garment: Garment, count: int, rng: np.random.Generator, box=None, body_vertices=None,
+                     boundary_share: float = 0.0):
     """Points (count, 3) and their unsigned distance (count,) to the garment, clipped at the class's d_max.
 
     box: the region to sample uniformly (default: the garment's bounds grown by 8 cm); body_vertices: the
-    body in the garment's pose, for the samples near the body (skipped if None)."""
+    body in the garment's pose, for the samples near the body (skipped if None); boundary_share: the share
+    drawn around the garment's open edges, where a field that ignores them closes a narrow opening (an
+    open jacket's front is under 1 % of the other samples). The other shares shrink to make room."""
     lo, hi = box if box is not None else sample_box(garment)
     d_max = D_MAX[garment.cls]
-    n_uniform, n_wide, n_tight = (int(count * share) for share in SAMPLE_MIX[:3])
-    n_body = count - n_uniform - n_wide - n_tight
+    n_boundary = int(count * boundary_share)
+    rest = count - n_boundary
+    n_uniform, n_wide, n_tight = (int(rest * share) for share in SAMPLE_MIX[:3])
+    n_body = rest - n_uniform - n_wide - n_tight
     if body_vertices is None:
         n_tight, n_body = n_tight + n_body, 0
     scale = min(1.0, d_max / 0.1)  # shoes: a narrower band, matching their smaller d_max
@@ -47,6 +65,9 @@ def distance_samples(garment: Garment, count: int, rng: np.random.Generator, box
         inside = np.all((body_vertices > lo) & (body_vertices < hi), axis=1)
         anchors = body_vertices[inside] if inside.any() else body_vertices
         parts.append(anchors[rng.integers(0, len(anchors), n_body)] + rng.normal(0, NEAR_SIGMA["body"] * scale, (n_body, 3)))
+    if n_boundary:
+        edge = boundary_points(garment.vertices, garment.faces, n_boundary, rng)
+        parts.append(edge + rng.normal(0, NEAR_SIGMA["boundary"] * scale, (n_boundary, 3)))
     points = np.clip(np.concatenate(parts), lo, hi)  # stored quantised within the box
     distance = MeshDistance(garment.vertices, garment.faces).unsigned(points)
     return points, np.minimum(distance, d_max)
