@@ -119,6 +119,8 @@ def main():
         for part in carried:
             result[part] = previous[part]
         result["carried_over"] = carried
+        # Which machine measured each carried part (its times hold for that machine only).
+        result["part_machines"] = {part: previous.get("part_machines", {}).get(part, previous.get("machine")) for part in carried}
     summary = {}
     for recipe in ("scan", "scan-fast"):
         rows = [r[recipe] for r in result["scans"]]

@@ -17,6 +17,15 @@ def load(name):
         return json.load(handle)
 
 
+def describe(machine) -> str:
+    """A machine in words; times depend most on whether the garment networks run in bfloat16 hardware."""
+    if not machine:
+        return "an unrecorded machine"
+    bf16 = machine.get("bf16_hardware")
+    kind = {True: "bfloat16 hardware", False: "no bfloat16 hardware (float32 networks)"}.get(bf16, "bfloat16 hardware not recorded")
+    return f"{machine.get('cpu_model') or machine.get('processor')}, {machine.get('cpu_count')} cores, {kind}"
+
+
 def fmt(value, digits=1, unit=""):
     return "–" if value is None else f"{value:.{digits}f}{unit}"
 
@@ -86,6 +95,9 @@ def main():
         if "segmentation_accuracy_median" in s:
             lines.append(f"Automatic segmentation: {100 * s['segmentation_accuracy_median']:.0f}% of vertices labelled as in the "
                          "truth (median; target ≥ 85%).")
+        lines += ["", f"Measured on {describe(fit['machine'])}."]
+        for part, other in fit.get("part_machines", {}).items():
+            lines.append(f"The {part} part was carried over from an earlier run on {describe(other)}.")
         lines.append("")
     sizer = load(os.path.join("sizer-like", "report"))
     if sizer:
