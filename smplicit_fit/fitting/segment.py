@@ -5,7 +5,8 @@ it covers (trunk and arms: upper; legs: the lower garment; feet: shoes; top and 
 Where the scan has colours, points coloured like the confidently bare points are counted as skin too.
 Feet are shoes only where the scan lies clearly outside them as a whole (`bare_feet`). Whether the lower
 garment is pants or a skirt, the two garment models decide (`lower_garment_by_models`); after the garment
-fit, the models refine the labels (`relabel_by_models`), except on a forearm that showed no sleeve before.
+fit, the models refine the labels (`relabel_by_models`), except on a forearm that showed no sleeve before,
+and a patch of skin that one garment encloses becomes that garment (`fill_enclosed_skin`).
 """
 import numpy as np
 import torch
@@ -32,13 +33,12 @@ SHOE_MIN_OFFSET = 0.005
 # bench scans 0-7: long sleeves 0.60-0.75 of the forearm before the garment fit, short ones 0.01-0.29).
 SLEEVE_MIN_SHARE = 0.4
 # A patch of skin labels is a garment's if at least this share of the labels around it are that garment's,
-# and it reaches no body end (head, hands, feet): clothes have no holes but their openings, and every
-# opening leads to an end or to another garment.
+# it reaches no body end and its edge is one ring: clothes have no holes but their openings, and every
+# opening leads to an end or to another garment. A band round the body (a bare midriff between a top and
+# trousers whose waist was taken for the top) has two rings (unlabelled bench scans 0-7: both such midriffs
+# two, every tight-garment patch one).
 ENCLOSED_SHARE = 0.9
 BODY_ENDS = ("head", "hand_l", "hand_r", "foot_l", "foot_r")
-# ... and if it has one edge: a hole's rim is one ring, a band round the body (a bare midriff between a top
-# and trousers whose waist was taken for the top) has two (bench scans 0-6, unlabelled: both midriffs
-# two rings, every tight-garment patch one).
 PART_CLASS = {
     "torso": "upper", "neck": "upper", "upperarm_l": "upper", "upperarm_r": "upper", "lowerarm_l": "upper",
     "lowerarm_r": "upper", "upperleg_l": "pants", "upperleg_r": "pants", "lowerleg_l": "pants", "lowerleg_r": "pants",
@@ -115,7 +115,9 @@ def relabel_by_models(body, state, target, labels, models, margin=0.006):
     too: a tight top lies within SKIN_OFFSET of a body fitted on it, and only the garment model tells it
     from skin (share of vertices as in the truth, median: bench scans 0-3 68 % -> 73 %, scans 4-7 73.5 % -> 74.3 %).
     A forearm that had no sleeve before stays bare (`bare_forearms`: scans 0-7 79.3 -> 82.7 % median, where
-    it was chosen; held-out scans 8-11 better on all four, by 0.8 to 3.5 points)."""
+    it was chosen; held-out scans 8-11 better on all four, by 0.8 to 3.5 points). Skin patches a garment
+    encloses then become that garment (`fill_enclosed_skin`: scans 0-3 median 82.3 -> 85.7 %, scans 0-7
+    82.3 -> 84.0 %; best +4.1 points, worst -0.5)."""
     offset, parts = body_offsets(body, state, target.points)
     best_class = np.full(len(labels), 255, np.uint8)
     best_value = np.full(len(labels), np.inf)
