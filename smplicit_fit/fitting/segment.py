@@ -35,8 +35,8 @@ SLEEVE_MIN_SHARE = 0.4
 # A patch of skin labels is a garment's if at least this share of the labels around it are that garment's,
 # it reaches no body end and its edge is one ring: clothes have no holes but their openings, and every
 # opening leads to an end or to another garment. A band round the body (a bare midriff between a top and
-# trousers whose waist was taken for the top) has two rings (unlabelled bench scans 0-7: both such midriffs
-# two, every tight-garment patch one).
+# trousers whose waist was taken for the top) has two rings (unlabelled bench scans 0-6: both such midriffs
+# two, every tight-garment patch of 100 points or more one).
 ENCLOSED_SHARE = 0.9
 BODY_ENDS = ("head", "hand_l", "hand_r", "foot_l", "foot_r")
 PART_CLASS = {
