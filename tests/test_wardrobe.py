@@ -117,7 +117,7 @@ def test_boundary_samples_gather_at_the_open_edge():
     garment = Garment("upper", "test", {}, np.asarray(sphere.vertices), keep)
     plain = samples.distance_samples(garment, 2000, np.random.default_rng(0))
     unchanged = samples.distance_samples(garment, 2000, np.random.default_rng(0), boundary_share=0.0)
-    assert np.array_equal(plain[0], unchanged[0])  # share 0 draws exactly what it drew before
+    assert np.array_equal(plain[0], unchanged[0])  # share 0 is the default
     points, distance = samples.distance_samples(garment, 2000, np.random.default_rng(0), boundary_share=0.3)
     assert len(points) == 2000 and len(distance) == 2000
     rim = garment.vertices[np.concatenate(boundary_loops(keep))]
@@ -125,6 +125,7 @@ def test_boundary_samples_gather_at_the_open_edge():
     edge, others = to_rim[-600:], to_rim[:-600]
     assert np.median(edge) < 0.035 and np.median(edge) < 0.5 * np.median(others)
     assert np.allclose(distance, MeshDistance(garment.vertices, keep).unsigned(points).clip(max=0.1))
+
 
 def test_generation_is_deterministic(tmp_path):
     runs = []
