@@ -10,8 +10,7 @@ and a patch of skin that one garment encloses becomes that garment (`fill_enclos
 """
 import numpy as np
 import torch
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
+import trimesh
 from scipy.spatial import cKDTree
 
 from ..body import JOINT_INDEX, PART_INDEX, PART_NAMES
@@ -172,8 +171,7 @@ def _neighbour_pairs(points, neighbours, reach):
 
 
 def _components(count, rows, cols, keep):
-    graph = coo_matrix((np.ones(keep.sum()), (rows[keep], cols[keep])), shape=(count, count))
-    return connected_components(graph, directed=False)[1]
+    return trimesh.graph.connected_component_labels(np.stack([rows[keep], cols[keep]], 1), node_count=count)
 
 
 def _ring_count(edge_points, reach=0.03, min_share=0.1):
