@@ -91,6 +91,20 @@ def test_extraction_of_a_sphere_shell_matches_within_half_a_voxel():
     assert euler_characteristic(mesh.vertices, mesh.faces) == 4
 
 
+@pytest.mark.parametrize("resolution", [96, 160, 192])
+def test_extraction_honours_resolutions_between_powers_of_two(resolution):
+    radius, threshold = 0.25, 0.008
+
+    def field(p):
+        return np.abs(np.linalg.norm(p, axis=1) - radius)
+
+    mesh = extract.extract_mesh(field, [-0.3] * 3, [0.3] * 3, threshold, resolution=resolution, smooth_iterations=0)
+    assert mesh.voxel == pytest.approx(0.6 / resolution)
+    r = np.linalg.norm(mesh.vertices, axis=1)
+    assert np.all(np.abs(np.abs(r - radius) - threshold) < 0.5 * mesh.voxel)
+    assert euler_characteristic(mesh.vertices, mesh.faces) == 4
+
+
 def test_latent_space_statistics():
     rng = np.random.default_rng(0)
     codes = rng.normal(size=(200, 4)) * np.array([3.0, 1.0, 0.5, 0.1])

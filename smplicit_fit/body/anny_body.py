@@ -235,10 +235,10 @@ class AnnyBody(BodyModel):
         delta = self._bone_deltas(pose, rest_bone_poses)
         bone_transforms, bone_poses = self.model.get_bone_transforms(delta, rest_bone_poses)
         c = self.to_canonical
-        blend = torch.einsum("vb,nbij->nvij", self.weights, bone_transforms[..., :3, :])
-        # Into the canonical frame: rest and posed points both rotate by C, so each map becomes C M C^T.
-        linear = c @ blend[..., :3] @ c.T
-        translation = blend[..., 3] @ c.T
+        # Into the canonical frame: rest and posed points both rotate by C, so each map becomes C M C^T; done
+        # per bone before blending: the same sum, and the products on 104 bones instead of 13,348 vertices.
+        linear = torch.einsum("vb,nbij->nvij", self.weights, c @ bone_transforms[..., :3, :3] @ c.T)
+        translation = torch.einsum("vb,nbi->nvi", self.weights, bone_transforms[..., :3, 3] @ c.T)
         if transl is not None:
             translation = translation + transl.to(self.dtype).expand(batch, 3)[:, None, :]
         transforms = torch.cat([linear, translation[..., None]], dim=-1)

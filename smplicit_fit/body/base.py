@@ -105,9 +105,9 @@ class BodyModel(torch.nn.Module):
         """Vertices (B, V, 3) of the shaped body in a canonical pose: 't_pose' or 'a_star'."""
         return self.canonical_output(shape, kind).vertices
 
-    def _canonical_to_posed(self, shape, pose, transl, kind):
+    def _canonical_to_posed(self, shape, pose, transl, kind, posed=None):
         canonical = self.canonical_output(shape, kind)
-        posed = self.forward(shape, pose, transl)
+        posed = self.forward(shape, pose, transl) if posed is None else posed
         maps = skinning.compose_affine(posed.transforms, skinning.invert_affine(canonical.transforms))
         return canonical, posed, maps
 
@@ -119,7 +119,8 @@ class BodyModel(torch.nn.Module):
         canonical, _, maps = self._canonical_to_posed(shape, pose, transl, kind)
         return skinning.pose_with_nearest_vertex(points_canonical, canonical.vertices, maps)
 
-    def unpose_points(self, points_posed, shape, pose, transl=None, kind: str = "t_pose"):
-        """Inverse of `pose_points`: posed points (B, N, 3) -> the canonical pose `kind`."""
-        canonical, posed, maps = self._canonical_to_posed(shape, pose, transl, kind)
+    def unpose_points(self, points_posed, shape, pose, transl=None, kind: str = "t_pose", posed=None):
+        """Inverse of `pose_points`: posed points (B, N, 3) -> the canonical pose `kind`. posed: this body's
+        forward(shape, pose, transl), where the caller has it already."""
+        canonical, posed, maps = self._canonical_to_posed(shape, pose, transl, kind, posed)
         return skinning.unpose_with_nearest_vertex(points_posed, canonical.vertices, posed.vertices, maps)

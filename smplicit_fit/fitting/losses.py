@@ -44,11 +44,13 @@ class BodyTerms:
         self.shape_mean = shape_mean
         self.robust_scale = ROBUST_SCALE
 
-    def __call__(self, state, weights: dict, rng: np.random.Generator, n_points: int, robust_scale: float = ROBUST_SCALE) -> dict:
+    def __call__(self, state, weights: dict, rng: np.random.Generator, n_points: int, robust_scale: float = ROBUST_SCALE,
+                 out=None) -> dict:
         """Terms of the given weights (zero-weight terms are skipped). robust_scale: residuals beyond it count
-        less; early stages use a larger one so that far-away parts (a raised arm) still pull."""
+        less; early stages use a larger one so that far-away parts (a raised arm) still pull. out: the state's
+        body output, where the caller has it already."""
         self.robust_scale = robust_scale
-        out = state.body_output()
+        out = state.body_output() if out is None else out
         vertices = out.vertices[0]
         terms = {}
         need_normals = weights.get("skin", 0) > 0 or weights.get("garment_attract", 0) > 0

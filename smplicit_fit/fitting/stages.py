@@ -115,6 +115,8 @@ def run_body_hypotheses(stage: Stage, state, target, context, progress=None) -> 
         # Seen from behind, the arm raised on one side is the other arm: mirror the pose too.
         state.body_pose.copy_(mirror_pose(state.pose())[:, 1:])
     second = run_body(stage, state, target, context, progress)
+    both = first["seconds"] + second["seconds"]  # the stage's time is both fits'
+    first["seconds"] = second["seconds"] = both
     if first["final_loss"] <= second["final_loss"]:
         state.restore(first_state)
         first["turned_round"] = False
@@ -135,8 +137,6 @@ class GarmentSamples:
             surface = surface[rng.choice(len(surface), limit, replace=False)]
         self.surface = target.points[surface]
         self.free, self.free_distance = target.free_space_samples(cls, int(len(self.surface) * ratio) + 1, rng)
-        self.unposed_surface = None
-        self.unposed_free = None
 
     def unpose(self, body, shape, pose, translation, kind):
         points = np.concatenate([self.surface, self.free])
@@ -152,7 +152,11 @@ class GarmentSamples:
 
 
 def run_garments(stage: Stage, state, target, context, progress=None) -> StageReport:
-    """Eq. 5 for all garments jointly; the body is re-unposed every iteration only if it is free."""
+    """Eq. 5 for all garments jointly; the body is re-unposed every iteration only if it is free.
+
+    With the body still, the code-independent part of each network is computed once for all of the stage's
+    samples (`point_features`), and each step only what the codes touch (upper, 6000 samples, 2 cores without
+    bfloat16: 90 against 104 ms a step with its gradient)."""
     body = state.body
     state.free(stage.free)
     groups = state.param_groups(stage.free, stage.lr)
@@ -161,13 +165,14 @@ def run_garments(stage: Stage, state, target, context, progress=None) -> StageRe
     samples = {}
     for cls, model in context.models.items():
         samples[cls] = GarmentSamples(target, cls, rng, context.recipe.free_space_ratio)
+    features = {}
     if not body_free:
-        with torch.no_grad():
+        with torch.no_grad(), parametrize.cached(), network_precision():
             shape, pose = state.shape(), state.pose()
             for cls, model in context.models.items():
                 surface, free = samples[cls].unpose(body, shape, pose, state.translation, model.pose_kind)
-                samples[cls].unposed_surface, samples[cls].unposed_free = surface.float(), free.float()
-            clusters = {cls: model.clusters(body, shape).float() for cls, model in context.models.items()}
+                points = torch.cat([surface, free]).float()[None]
+                features[cls] = model.point_features(points, body, shape.float(), model.clusters(body, shape).float())[0]
     per_garment = max(100, stage.points)
     skin_terms = {k: v for k, v in stage.weights.items() if k in ("skin", "inside")}
 
@@ -183,21 +188,17 @@ def run_garments(stage: Stage, state, target, context, progress=None) -> StageRe
                           rng.integers(0, max(1, len(s.free)), min(per_garment, max(1, len(s.free)))))
         return picks
 
-    def canonical_points(picks, shape, pose):
-        """Per garment (surface, free) points in its canonical pose: unposed now if the body is free (one
-        unposing per canonical pose for all its garments), else taken from the stage's unposed samples."""
+    def canonical_points(picks, shape, pose, posed):
+        """Per garment (surface, free) points in its canonical pose, unposed now: one unposing per canonical
+        pose for all its garments, all from the one posed body."""
         out = {}
-        if not body_free:
-            for cls, (ps, pf) in picks.items():
-                out[cls] = (samples[cls].unposed_surface[torch.as_tensor(ps)], samples[cls].unposed_free[torch.as_tensor(pf)])
-            return out
         for kind, classes in by_kind.items():
             chunks = []
             for cls in classes:
                 ps, pf = picks[cls]
                 chunks += [samples[cls].surface[ps], samples[cls].free[pf]]
             points = torch.as_tensor(np.concatenate(chunks), dtype=body.dtype)[None]
-            unposed = body.unpose_points(points, shape, pose, state.translation, kind=kind)[0].float()
+            unposed = body.unpose_points(points, shape, pose, state.translation, kind=kind, posed=posed)[0].float()
             start = 0
             for cls in classes:
                 ns, nf = (len(p) for p in picks[cls])
@@ -209,22 +210,27 @@ def run_garments(stage: Stage, state, target, context, progress=None) -> StageRe
         terms = {"surface": 0.0, "free_space": 0.0, "latent": 0.0}
         shape, pose = state.shape(), state.pose()
         picks = draw()
-        points_of = canonical_points(picks, shape, pose)
+        posed = body.forward(shape, pose, state.translation) if body_free else None
+        points_of = canonical_points(picks, shape, pose, posed) if body_free else None
         for cls, model in context.models.items():
-            surface, free = points_of[cls]
             z = state.codes[cls]
-            points = torch.cat([surface, free])[None]
+            n_surface = len(picks[cls][0])
             with network_precision():
-                predicted = model.garment_udf(points, body, shape.float(), z, clusters=None if body_free else clusters[cls])[0].float()
+                if body_free:
+                    points = torch.cat(points_of[cls])[None]
+                    predicted = model.garment_udf(points, body, shape.float(), z)[0].float()
+                else:
+                    rows = torch.as_tensor(np.concatenate([picks[cls][0], len(samples[cls].surface) + picks[cls][1]]))
+                    predicted = model.udf_from_features(features[cls][rows][None], z)[0].float()
             target_free = torch.as_tensor(samples[cls].free_distance[picks[cls][1]], dtype=torch.float32)
             # In millimetres, so that recipe weights read naturally.
-            terms["surface"] = terms["surface"] + 1000 * predicted[: len(surface)].abs().mean() / len(context.models)
-            terms["free_space"] = terms["free_space"] + 1000 * (predicted[len(surface) :] - target_free).abs().mean() / len(context.models)
+            terms["surface"] = terms["surface"] + 1000 * predicted[:n_surface].abs().mean() / len(context.models)
+            terms["free_space"] = terms["free_space"] + 1000 * (predicted[n_surface:] - target_free).abs().mean() / len(context.models)
             terms["latent"] = terms["latent"] + losses.latent_prior(model, z) / len(context.models)
         if body_free:
             terms["pose_prior"] = body.prior(pose)[0] / pose.shape[1]
             if skin_terms:
-                terms.update(context.body_terms(state, skin_terms, rng, 2000))
+                terms.update(context.body_terms(state, skin_terms, rng, 2000, out=posed))
         return losses.weighted_sum(terms, stage.weights), terms
 
     # The networks' weight-normalised weights are fixed during a fit: computed once, not every iteration.

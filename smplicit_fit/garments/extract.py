@@ -33,16 +33,23 @@ def _evaluate(field, points, chunk):
     return out
 
 
-def extract_mesh(field, lo, hi, threshold, resolution=256, coarse=16, lipschitz=1.2, chunk=8192,
+def search_levels(resolution: int, coarsest: int = 12):
+    """(coarse cells, halvings) with coarse * 2**halvings as close to `resolution` as the grid allows and the
+    coarse grid at least `coarsest` cells wide: 256 -> (16, 4), 192 -> (12, 4), 160 -> (20, 3), 96 -> (12, 3)."""
+    levels = max(0, int(np.floor(np.log2(resolution / coarsest))))
+    return max(1, int(round(resolution / 2**levels))), levels
+
+
+def extract_mesh(field, lo, hi, threshold, resolution=256, lipschitz=1.2, chunk=8192,
                  smooth_iterations=3, keep_fraction=0.1) -> ExtractedMesh:
     """Iso-surface at `threshold` of `field` (points (N, 3) float32 numpy -> distances (N,)) in box [lo, hi].
 
-    `resolution` cells span the box's longest side (cubic cells); the search starts at `coarse` cells.
-    Components smaller than `keep_fraction` of the largest are dropped.
+    `resolution` cells span the box's longest side (cubic cells); the search starts on a grid of 12-23
+    cells (`search_levels`). Components smaller than `keep_fraction` of the largest are dropped.
     """
     lo = np.asarray(lo, np.float64)
     hi = np.asarray(hi, np.float64)
-    levels = int(round(np.log2(resolution / coarse)))
+    coarse, levels = search_levels(resolution)
     voxel = float((hi - lo).max() / (coarse * 2**levels))
     final_shape = np.ceil((hi - lo) / voxel).astype(int)  # cells per axis at the finest level
     # Coarsest level: every cell.

@@ -111,11 +111,19 @@ class GarmentModel(torch.nn.Module):
 
         Differentiable in points, z and the body shape (through the cluster vertices); pass precomputed
         `clusters` to skip re-posing the body."""
+        return self.udf_from_features(self.point_features(points, body, shape, clusters), z)
+
+    def point_features(self, points, body, shape, clusters=None):
+        """The code-independent part of the network at canonical points (B, N, 3); see `udf_from_features`."""
         with torch.autocast(points.device.type, enabled=False):  # the body and its bias stay float32
             if clusters is None:
                 clusters = self.clusters(body, shape)
             bias = self.decoder.body_bias(clusters.float())
-        return self.decoder(points, bias, z[:, : self.cut_dim], z[:, self.cut_dim :])
+        return self.decoder.point_features(points, bias)
+
+    def udf_from_features(self, features, z):
+        """Unsigned distance (B, N) in metres from `point_features` for codes z (B, Z)."""
+        return self.decoder.from_point_features(features, z[:, : self.cut_dim], z[:, self.cut_dim :])
 
     # --- files ---------------------------------------------------------------------------------------------------
     def save(self, path: str) -> None:

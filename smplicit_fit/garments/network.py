@@ -40,20 +40,30 @@ class GarmentDecoder(nn.Module):
         return self.point_in.weight.view(128, self.n_clusters, 3).sum(1)
 
     def forward(self, points: torch.Tensor, bias: torch.Tensor, z_cut: torch.Tensor, z_style: torch.Tensor):
-        """Distances (B, N) at points (B, N, 3) for bodies given by `bias` (B, 128) and codes (B, C), (B, S).
+        """Distances (B, N) at points (B, N, 3) for bodies given by `bias` (B, 128) and codes (B, C), (B, S)."""
+        return self.from_point_features(self.point_features(points, bias), z_cut, z_style)
 
+    def point_features(self, points: torch.Tensor, bias: torch.Tensor) -> torch.Tensor:
+        """(B, N, W): the part of the trunk's first layer that the codes do not touch, before its ReLU.
+
+        A fit that keeps the body still computes it once per scan sample and then only the rest per step.
         The first layer always runs in float32, also under bfloat16 autocast: coordinates in bfloat16 would
         be rounded to millimetres."""
         with torch.autocast(points.device.type, enabled=False):
             h = torch.relu_(points.float() @ self.point_matrix().float().T + bias.float()[:, None, :])
         h = torch.relu_(self.point_out(h))
-        style = self.style_net(z_style)
+        first, n_style = self.trunk[0], self.style_net[-2].out_features
+        return h @ first.weight[:, n_style : n_style + h.shape[-1]].T
+
+    def from_point_features(self, features: torch.Tensor, z_cut: torch.Tensor, z_style: torch.Tensor) -> torch.Tensor:
+        """Distances (B, N) from `point_features` and the codes."""
         # The trunk's first layer on [style, h, z_cut]: the code columns are the same for every point of a
         # garment, so they are applied once per garment (exactly what the concatenation computes).
-        first = self.trunk[0]
-        weight, n_style = first.weight, style.shape[-1]
-        per_code = style @ weight[:, :n_style].T + z_cut @ weight[:, n_style + h.shape[-1] :].T + first.bias
-        x = torch.relu_(h @ weight[:, n_style : n_style + h.shape[-1]].T + per_code[:, None, :])
+        style = self.style_net(z_style)
+        first, n_style = self.trunk[0], style.shape[-1]
+        n_point = first.weight.shape[1] - n_style - z_cut.shape[-1]
+        per_code = style @ first.weight[:, :n_style].T + z_cut @ first.weight[:, n_style + n_point :].T + first.bias
+        x = torch.relu_(features + per_code[:, None, :])
         return self.trunk[2:](x)[..., 0]
 
 
