@@ -172,7 +172,7 @@ def run_garments(stage: Stage, state, target, context, progress=None) -> StageRe
             for cls, model in context.models.items():
                 surface, free = samples[cls].unpose(body, shape, pose, state.translation, model.pose_kind)
                 points = torch.cat([surface, free]).float()[None]
-                features[cls] = model.point_features(points, body, shape.float(), model.clusters(body, shape).float())[0]
+                features[cls] = model.point_features(points, body, shape)[0]
     per_garment = max(100, stage.points)
     skin_terms = {k: v for k, v in stage.weights.items() if k in ("skin", "inside")}
 
@@ -210,8 +210,9 @@ def run_garments(stage: Stage, state, target, context, progress=None) -> StageRe
         terms = {"surface": 0.0, "free_space": 0.0, "latent": 0.0}
         shape, pose = state.shape(), state.pose()
         picks = draw()
-        posed = body.forward(shape, pose, state.translation) if body_free else None
-        points_of = canonical_points(picks, shape, pose, posed) if body_free else None
+        if body_free:
+            posed = body.forward(shape, pose, state.translation)
+            points_of = canonical_points(picks, shape, pose, posed)
         for cls, model in context.models.items():
             z = state.codes[cls]
             n_surface = len(picks[cls][0])

@@ -52,19 +52,22 @@ class GarmentDecoder(nn.Module):
         with torch.autocast(points.device.type, enabled=False):
             h = torch.relu_(points.float() @ self.point_matrix().float().T + bias.float()[:, None, :])
         h = torch.relu_(self.point_out(h))
-        first, n_style = self.trunk[0], self.style_net[-2].out_features
-        return h @ first.weight[:, n_style : n_style + h.shape[-1]].T
+        return h @ self._first_layer_columns()[1].T
 
     def from_point_features(self, features: torch.Tensor, z_cut: torch.Tensor, z_style: torch.Tensor) -> torch.Tensor:
         """Distances (B, N) from `point_features` and the codes."""
         # The trunk's first layer on [style, h, z_cut]: the code columns are the same for every point of a
         # garment, so they are applied once per garment (exactly what the concatenation computes).
-        style = self.style_net(z_style)
-        first, n_style = self.trunk[0], style.shape[-1]
-        n_point = first.weight.shape[1] - n_style - z_cut.shape[-1]
-        per_code = style @ first.weight[:, :n_style].T + z_cut @ first.weight[:, n_style + n_point :].T + first.bias
+        style_columns, _, cut_columns = self._first_layer_columns()
+        per_code = self.style_net(z_style) @ style_columns.T + z_cut @ cut_columns.T + self.trunk[0].bias
         x = torch.relu_(features + per_code[:, None, :])
         return self.trunk[2:](x)[..., 0]
+
+    def _first_layer_columns(self):
+        """The trunk's first weight split by its input [style, point features, z_cut]."""
+        weight = self.trunk[0].weight
+        n_style, n_point = self.style_net[-2].out_features, self.point_out.out_features
+        return weight[:, :n_style], weight[:, n_style : n_style + n_point], weight[:, n_style + n_point :]
 
 
 class CutEncoder(nn.Module):
