@@ -45,6 +45,33 @@ def test_decoder_shapes_and_gradients(anny_body):
     assert shape.grad is not None and float(shape.grad.abs().sum()) > 0
 
 
+def test_folded_decoder_has_no_subnormal_weights_and_computes_the_same():
+    decoder = GarmentDecoder(20, 6, 12)
+    tiny = torch.finfo(torch.float32).tiny
+    with torch.no_grad():  # subnormal weights, as training leaves some
+        decoder.trunk[2].parametrizations.weight.original1[0, :5] = 1e-39
+        assert int((decoder.trunk[2].weight.abs() < tiny).sum()) >= 5
+    points, bias = torch.randn(1, 300, 3) * 0.2, torch.randn(1, 128)
+    z_cut, z_style = torch.randn(1, 6), torch.randn(1, 12)
+    with torch.no_grad():
+        before = decoder(points, bias, z_cut, z_style)
+        decoder.fold_for_evaluation()
+        after = decoder(points, bias, z_cut, z_style)
+    assert all(int(((p != 0) & (p.abs() < tiny)).sum()) == 0 for p in decoder.parameters())
+    assert torch.allclose(before, after, rtol=0, atol=1e-7)
+
+
+def test_loaded_models_are_folded_and_round_trip_through_save(tmp_path):
+    model = load_garment_model("pants")
+    assert "point_in.weight" in model.decoder.state_dict()
+    model.save(str(tmp_path / "pants.pt"))
+    again = load_garment_model("pants", str(tmp_path / "pants.pt"))
+    points, z = torch.randn(1, 200, 3) * 0.2, torch.as_tensor(model.latent.mean, dtype=torch.float32)[None]
+    bias = torch.randn(1, 128)
+    with torch.no_grad():
+        assert torch.equal(model.decoder(points, bias, z[:, :6], z[:, 6:]), again.decoder(points, bias, z[:, :6], z[:, 6:]))
+
+
 def test_tiny_model_overfits_one_garment():
     """A small decoder learns one garment's distance field in a few hundred steps."""
     torch.manual_seed(0)

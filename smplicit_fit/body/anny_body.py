@@ -117,6 +117,7 @@ class AnnyBody(BodyModel):
 
     def __init__(self, dtype: torch.dtype = torch.float32):
         super().__init__()
+        self._shape_cache = None  # (shape, its _shape_terms) of the last constant shape
         self.model = _load_anny(dtype)
         self.prior.to(dtype)
         labels = list(self.model.bone_labels)
@@ -184,6 +185,20 @@ class AnnyBody(BodyModel):
         rest = self.model.get_rest_model(coeffs)
         return rest["rest_vertices"], rest["rest_bone_poses"]
 
+    def _shape_terms(self, shape):
+        """Rest vertices, rest bone poses and the T-pose rotations of a shape (B, 6). Those of a shape that needs
+        no gradient are kept for the next call with the same values: a pose-only stage poses one shape a
+        hundred times, and the canonical bodies of a step share the posed body's shape."""
+        constant = not (torch.is_grad_enabled() and shape.requires_grad)
+        cached = self._shape_cache
+        if (constant and cached is not None and cached[0].shape == shape.shape and cached[0].dtype == shape.dtype
+                and torch.equal(cached[0], shape)):
+            return cached[1]
+        rest_vertices, rest_bone_poses = self._rest_model(shape)
+        terms = (rest_vertices, rest_bone_poses, *self._t_pose_rotations(rest_bone_poses))
+        self._shape_cache = (shape.detach().clone(), terms) if constant else None
+        return terms
+
     def _identity_heads(self, rest_bone_poses):
         batch, n_bones = rest_bone_poses.shape[:2]
         eye = torch.eye(4, dtype=rest_bone_poses.dtype).expand(batch, n_bones, 4, 4)
@@ -209,15 +224,14 @@ class AnnyBody(BodyModel):
         local = torch.stack(local, 1)
         return world[:, self.t_slot], local[:, self.t_own_slot]
 
-    def _bone_deltas(self, pose, rest_bone_poses):
-        """Anny delta transforms (B, bones, 4, 4) for a pose relative to the T-pose."""
+    def _bone_deltas(self, pose, world_t, local_t):
+        """Anny delta transforms (B, bones, 4, 4) for a pose relative to the T-pose (given by its rotations)."""
         batch = pose.shape[0]
         c = self.to_canonical
         user = c.T @ roma.rotvec_to_rotmat(pose) @ c  # (B, J, 3, 3) in Anny's frame
         eye = torch.eye(3, dtype=pose.dtype).expand(batch, len(self.bone_labels), 3, 3)
         driven = (self.bone_joint >= 0)[None, :, None, None]
         user_per_bone = torch.where(driven, user[:, self.bone_joint.clamp_min(0)], eye)
-        world_t, local_t = self._t_pose_rotations(rest_bone_poses)
         parent_t = torch.where(self.is_root[None, :, None, None], eye, world_t[:, self.parent_index])
         # The user rotation acts in the T-posed parent's world-aligned axes: D = A_p^T R_user A_p R_T.
         rotation = parent_t.transpose(-1, -2) @ user_per_bone @ parent_t @ local_t
@@ -229,10 +243,11 @@ class AnnyBody(BodyModel):
     # --- interface ----------------------------------------------------------------------------------------
     def forward(self, shape, pose, transl=None) -> BodyOutput:
         batch = max(shape.shape[0], pose.shape[0])
-        shape = shape.to(self.dtype).expand(batch, -1)
         pose = pose.to(self.dtype).expand(batch, -1, -1)
-        rest_vertices, rest_bone_poses = self._rest_model(shape)
-        delta = self._bone_deltas(pose, rest_bone_poses)
+        # One shape for several poses: its terms once, then broadcast.
+        terms = self._shape_terms(shape.to(self.dtype))
+        rest_vertices, rest_bone_poses, world_t, local_t = (t.expand(batch, *t.shape[1:]) for t in terms)
+        delta = self._bone_deltas(pose, world_t, local_t)
         bone_transforms, bone_poses = self.model.get_bone_transforms(delta, rest_bone_poses)
         c = self.to_canonical
         # Into the canonical frame: rest and posed points both rotate by C, so each map becomes C M C^T; done

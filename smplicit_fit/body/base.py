@@ -105,8 +105,21 @@ class BodyModel(torch.nn.Module):
         """Vertices (B, V, 3) of the shaped body in a canonical pose: 't_pose' or 'a_star'."""
         return self.canonical_output(shape, kind).vertices
 
-    def _canonical_to_posed(self, shape, pose, transl, kind, posed=None):
-        canonical = self.canonical_output(shape, kind)
+    def posed_and_canonical(self, shape, pose, transl, kinds):
+        """forward(shape, pose, transl) and canonical_output(shape, kind) for each of `kinds`, as one batch: the
+        shape's own part of the model (Anny: blend shapes, rest skeleton, T-pose frames) is computed once."""
+        if shape.shape[0] != 1 or pose.shape[0] != 1:
+            return self.forward(shape, pose, transl), {kind: self.canonical_output(shape, kind) for kind in kinds}
+        poses = torch.cat([pose.to(self.dtype)] + [self.pose_preset(kind, shape).to(self.dtype) for kind in kinds])
+        shift = torch.zeros(len(poses), 3, dtype=self.dtype)
+        if transl is not None:
+            shift = torch.cat([transl.to(self.dtype).reshape(1, 3), shift[1:]])
+        out = self.forward(shape, poses, shift)
+        parts = [BodyOutput(*(t[i : i + 1] for t in out)) for i in range(len(poses))]
+        return parts[0], dict(zip(kinds, parts[1:]))
+
+    def _canonical_to_posed(self, shape, pose, transl, kind, posed=None, canonical=None):
+        canonical = self.canonical_output(shape, kind) if canonical is None else canonical
         posed = self.forward(shape, pose, transl) if posed is None else posed
         maps = skinning.compose_affine(posed.transforms, skinning.invert_affine(canonical.transforms))
         return canonical, posed, maps
@@ -119,8 +132,8 @@ class BodyModel(torch.nn.Module):
         canonical, _, maps = self._canonical_to_posed(shape, pose, transl, kind)
         return skinning.pose_with_nearest_vertex(points_canonical, canonical.vertices, maps)
 
-    def unpose_points(self, points_posed, shape, pose, transl=None, kind: str = "t_pose", posed=None):
-        """Inverse of `pose_points`: posed points (B, N, 3) -> the canonical pose `kind`. posed: this body's
-        forward(shape, pose, transl), where the caller has it already."""
-        canonical, posed, maps = self._canonical_to_posed(shape, pose, transl, kind, posed)
+    def unpose_points(self, points_posed, shape, pose, transl=None, kind: str = "t_pose", posed=None, canonical=None):
+        """Inverse of `pose_points`: posed points (B, N, 3) -> the canonical pose `kind`. posed, canonical: this
+        body's forward(shape, pose, transl) and canonical_output(shape, kind), where the caller has them already."""
+        canonical, posed, maps = self._canonical_to_posed(shape, pose, transl, kind, posed, canonical)
         return skinning.unpose_with_nearest_vertex(points_posed, canonical.vertices, posed.vertices, maps)

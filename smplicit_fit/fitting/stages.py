@@ -188,9 +188,9 @@ def run_garments(stage: Stage, state, target, context, progress=None) -> StageRe
                           rng.integers(0, max(1, len(s.free)), min(per_garment, max(1, len(s.free)))))
         return picks
 
-    def canonical_points(picks, shape, pose, posed):
+    def canonical_points(picks, shape, pose, posed, canonical):
         """Per garment (surface, free) points in its canonical pose, unposed now: one unposing per canonical
-        pose for all its garments, all from the one posed body."""
+        pose for all its garments, all from the one posed body and its canonical bodies."""
         out = {}
         for kind, classes in by_kind.items():
             chunks = []
@@ -198,7 +198,8 @@ def run_garments(stage: Stage, state, target, context, progress=None) -> StageRe
                 ps, pf = picks[cls]
                 chunks += [samples[cls].surface[ps], samples[cls].free[pf]]
             points = torch.as_tensor(np.concatenate(chunks), dtype=body.dtype)[None]
-            unposed = body.unpose_points(points, shape, pose, state.translation, kind=kind, posed=posed)[0].float()
+            unposed = body.unpose_points(points, shape, pose, state.translation, kind=kind, posed=posed,
+                                         canonical=canonical[kind])[0].float()
             start = 0
             for cls in classes:
                 ns, nf = (len(p) for p in picks[cls])
@@ -210,16 +211,17 @@ def run_garments(stage: Stage, state, target, context, progress=None) -> StageRe
         terms = {"surface": 0.0, "free_space": 0.0, "latent": 0.0}
         shape, pose = state.shape(), state.pose()
         picks = draw()
-        if body_free:
-            posed = body.forward(shape, pose, state.translation)
-            points_of = canonical_points(picks, shape, pose, posed)
+        if body_free:  # each body pose once per step, in one batch: the unposing and the encodings share them
+            posed, canonical = body.posed_and_canonical(shape, pose, state.translation, list(by_kind))
+            points_of = canonical_points(picks, shape, pose, posed, canonical)
         for cls, model in context.models.items():
             z = state.codes[cls]
             n_surface = len(picks[cls][0])
             with network_precision():
                 if body_free:
                     points = torch.cat(points_of[cls])[None]
-                    predicted = model.garment_udf(points, body, shape.float(), z)[0].float()
+                    clusters = canonical[model.pose_kind].vertices[:, model.cluster_indices]
+                    predicted = model.garment_udf(points, body, shape.float(), z, clusters=clusters)[0].float()
                 else:
                     rows = torch.as_tensor(np.concatenate([picks[cls][0], len(samples[cls].surface) + picks[cls][1]]))
                     predicted = model.udf_from_features(features[cls][rows][None], z)[0].float()

@@ -155,7 +155,10 @@ class GarmentModel(torch.nn.Module):
             record["class"], record["cluster_indices"].numpy(), record["box_margin_lo"], record["box_margin_hi"],
             record.get("body_model", "anny"), record.get("config"),
         )
+        if "point_in.weight" in record["decoder"]:  # saved from a folded (evaluation) decoder
+            model.decoder.fold_for_evaluation()
         model.decoder.load_state_dict(record["decoder"])
+        model.decoder.fold_for_evaluation()
         model.threshold = float(record.get("threshold", model.threshold))
         if record.get("latent"):
             model.latent = LatentSpace.from_dict(record["latent"])

@@ -9,6 +9,7 @@ ReLUs act in place: on CPU the activations' memory traffic, not the products, bo
 """
 import torch
 from torch import nn
+from torch.nn.utils import parametrize
 from torch.nn.utils.parametrizations import weight_norm
 
 
@@ -62,6 +63,21 @@ class GarmentDecoder(nn.Module):
         per_code = self.style_net(z_style) @ style_columns.T + z_cut @ cut_columns.T + self.trunk[0].bias
         x = torch.relu_(features + per_code[:, None, :])
         return self.trunk[2:](x)[..., 0]
+
+    def fold_for_evaluation(self) -> "GarmentDecoder":
+        """Plain weights instead of weight normalisation, and subnormal weights (|w| < 1.2e-38) set to zero.
+
+        Training leaves a few hundred weights subnormal; a matrix product with one runs several times
+        slower on CPUs whose BLAS threads do not treat denormals as zero, yet its share of any sum is far
+        below float32 rounding (outputs and gradients bit-identical on the shipped models). Fitting and
+        extraction never change the weights, so they need neither the normalisation nor its recomputation."""
+        for module in self.modules():
+            if parametrize.is_parametrized(module, "weight"):
+                parametrize.remove_parametrizations(module, "weight", leave_parametrized=True)
+        with torch.no_grad():
+            for tensor in self.parameters():
+                tensor[tensor.abs() < torch.finfo(tensor.dtype).tiny] = 0.0
+        return self
 
     def _first_layer_columns(self):
         """The trunk's first weight split by its input [style, point features, z_cut]."""
