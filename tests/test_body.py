@@ -114,6 +114,38 @@ def test_gradients_reach_shape_and_pose(anny_body):
     assert float(shape.grad.abs().sum()) > 0 and float(pose.grad.abs().sum()) > 0
 
 
+@pytest.mark.parametrize("spec", ["anny", "smpl"])
+def test_posed_and_canonical_in_one_batch_equal_separate_calls(anny_body, tmp_path, spec):
+    if spec == "smpl":
+        np.savez(tmp_path / "model.npz", **synthetic_smpl_arrays())
+        body = load_body_model(f"smpl:{tmp_path / 'model.npz'}")
+    else:
+        body = anny_body
+    shape = body.default_shape().requires_grad_(True)
+    pose = (plausible_pose(body, body.default_shape()) if spec == "anny" else body.zero_pose() + 0.1).requires_grad_(True)
+    transl = torch.tensor([[0.1, 0.9, -0.2]])
+    posed, canonical = body.posed_and_canonical(shape, pose, transl, ["t_pose", "a_star"])
+    for got, want in [(posed, body.forward(shape, pose, transl))] + [(canonical[k], body.canonical_output(shape, k)) for k in canonical]:
+        for a, b in zip(got, want):
+            assert torch.allclose(a, b, rtol=0, atol=1e-6)
+    (posed.vertices.sum() + canonical["a_star"].transforms.sum()).backward()
+    assert float(shape.grad.abs().sum()) > 0 and float(pose.grad.abs().sum()) > 0
+
+
+def test_a_constant_shape_is_posed_as_a_free_one(anny_body):
+    """The kept rest model of a shape without gradient gives what a shape with one gives, and is not reused for
+    another shape."""
+    pose = plausible_pose(anny_body, anny_body.default_shape())
+    shape = anny_body.default_shape()
+    first = anny_body.forward(shape, pose).vertices
+    again = anny_body.forward(shape.clone(), pose).vertices
+    free = anny_body.forward(shape.clone().requires_grad_(True), pose).vertices
+    assert torch.equal(first, again) and torch.equal(first, free.detach())
+    other = shape.clone()
+    other[0, 0] = 0.2
+    assert float((anny_body.forward(other, pose).vertices - first).abs().max()) > 0.01
+
+
 def test_body_parts_are_sided(anny_body):
     vertices = anny_body.canonical(anny_body.default_shape())[0].numpy()
     for name in ("upperarm", "lowerarm", "hand", "upperleg", "lowerleg", "foot"):
