@@ -118,6 +118,23 @@ def test_extraction_of_a_sphere_shell_matches_within_half_a_voxel():
     assert euler_characteristic(mesh.vertices, mesh.faces) == 4
 
 
+@pytest.mark.parametrize("resolution", [128, 192])
+def test_a_clipped_field_is_searched_coarse_to_fine(resolution):
+    """Clipped at 1 cm (as the shoes' field is), no cell above 1.3 cm can be dropped by the distance bound
+    alone; the clip rule drops most of them and the shell comes out the same."""
+    radius, threshold, clip = 0.1, 0.003, 0.01
+
+    def field(p):
+        return np.minimum(np.abs(np.linalg.norm(p, axis=1) - radius), clip)
+
+    box = ([-0.3] * 3, [0.3] * 3)
+    plain = extract.extract_mesh(field, *box, threshold, resolution=resolution, smooth_iterations=0)
+    clipped = extract.extract_mesh(field, *box, threshold, resolution=resolution, smooth_iterations=0, clip=clip)
+    assert np.array_equal(plain.faces, clipped.faces) and np.array_equal(plain.vertices, clipped.vertices)
+    assert clipped.evaluations < 0.4 * plain.evaluations
+    assert euler_characteristic(clipped.vertices, clipped.faces) == 4
+
+
 @pytest.mark.parametrize("resolution", [96, 160, 192])
 def test_extraction_honours_resolutions_between_powers_of_two(resolution):
     radius, threshold = 0.25, 0.008

@@ -38,7 +38,7 @@ def _edited(tmp_path, old, new):
     [
         ("max_points = 60000", "max_pionts = 60000", "max_pionts"),
         ("max_points = 60000", 'max_points = "many"', "max_points"),
-        ("iterations = 60", "iterations = 6.5", "stages[1].iterations"),
+        ("iterations = 40", "iterations = 6.5", "stages[1].iterations"),
         ('kind = "body"', 'kind = "bodyy"', "kind"),
         ('free = ["orientation", "translation", "shape"]', 'free = ["orientation", "height"]', "height"),
         ("skin = 1.0, inside = 2.0", "skn = 1.0, inside = 2.0", "skn"),

@@ -117,7 +117,7 @@ class AnnyBody(BodyModel):
 
     def __init__(self, dtype: torch.dtype = torch.float32):
         super().__init__()
-        self._shape_cache = None  # (shape, its _shape_terms) of the last constant shape
+        self._shape_cache = None  # (shape, thread count, its _shape_terms) of the last constant shape
         self.model = _load_anny(dtype)
         self.prior.to(dtype)
         labels = list(self.model.bone_labels)
@@ -191,12 +191,15 @@ class AnnyBody(BodyModel):
         hundred times, and the canonical bodies of a step share the posed body's shape."""
         constant = not (torch.is_grad_enabled() and shape.requires_grad)
         cached = self._shape_cache
+        # Kept per thread count too: computed on another number of threads, the terms can differ in the last
+        # bit, and a one-thread task (fitting.parallel) must see what it would compute itself.
+        threads = torch.get_num_threads()
         if (constant and cached is not None and cached[0].shape == shape.shape and cached[0].dtype == shape.dtype
-                and torch.equal(cached[0], shape)):
-            return cached[1]
+                and cached[1] == threads and torch.equal(cached[0], shape)):
+            return cached[2]
         rest_vertices, rest_bone_poses = self._rest_model(shape)
         terms = (rest_vertices, rest_bone_poses, *self._t_pose_rotations(rest_bone_poses))
-        self._shape_cache = (shape.detach().clone(), terms) if constant else None
+        self._shape_cache = (shape.detach().clone(), threads, terms) if constant else None
         return terms
 
     def _identity_heads(self, rest_bone_poses):

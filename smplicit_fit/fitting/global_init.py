@@ -9,9 +9,10 @@ import nlopt
 import numpy as np
 import torch
 from scipy.spatial import cKDTree
+from scipy.spatial.transform import Rotation
 
 from ..body import JOINT_INDEX
-from scipy.spatial.transform import Rotation
+from .parallel import one_thread, side_by_side
 
 
 @dataclass
@@ -182,10 +183,22 @@ def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60
             x = x0
         return placed(x[0], flip, x[4], x[1:4])[0], x
 
-    cost, x, flip = min((refine(yaw, flip) + (flip,) for _, yaw, flip, _ in candidates[:3]), key=lambda r: r[0])
+    def refine_from(yaw, flip):
+        def task(here):
+            start = counter["n"]
+            return refine(yaw, flip) + (flip, counter["n"] - start)
+        return task
+
+    # The three best starts refined side by side (each a chain of cheap evaluations that leaves the second
+    # core idle); the evaluations that forked processes made are counted from their results.
+    before = counter["n"]
+    refined = side_by_side([refine_from(yaw, flip) for _, yaw, flip, _ in candidates[:3]])
+    counter["n"] = before + sum(r[3] for r in refined)
+    cost, x, flip = min((r[:3] for r in refined), key=lambda r: r[0])
     # Front or back: the best placement and the same turned round, each refined; the feet tell them apart
     # where the scan shows them, the Chamfer cost elsewhere.
-    hypotheses = [(cost, x, flip), refine(x[0] + np.pi, flip) + (flip,)]
+    with one_thread():  # as the other refinements, so that forked or not the placement is the same
+        hypotheses = [(cost, x, flip), refine(x[0] + np.pi, flip) + (flip,)]
     _, translation, _, rotation = placed(x[0], flip, x[4], x[1:4])
     vertices = posed(x[4], rotation, every_vertex=True)[1] + translation
     upright_frame = np.diag([1.0, -1.0, -1.0]) if flip else np.eye(3)  # the toes are looked for with the feet down

@@ -1,4 +1,5 @@
 """The stage functions a recipe runs, one per `Stage.kind`, and the loop that drives them."""
+import dataclasses
 import time
 
 import numpy as np
@@ -9,6 +10,7 @@ from ..body import JOINT_INDEX
 from ..garments.precision import network_precision
 from . import losses
 from .global_init import global_fit
+from .parallel import side_by_side
 from .recipe import Stage, learning_rate
 
 
@@ -95,37 +97,49 @@ def mirror_pose(pose: torch.Tensor) -> torch.Tensor:
 
 def run_body_hypotheses(stage: Stage, state, target, context, progress=None) -> StageReport:
     """The body stage from the placement found and from it turned round about the vertical (front and back of
-    a person are easy to confuse from a placement alone); the state keeps the better of the two."""
+    a person are easy to confuse from a placement alone), side by side on two cores where there are two; the
+    state keeps the better of the two."""
     if stage.hypotheses < 2:
         return run_body(stage, state, target, context, progress)
+    started = time.perf_counter()
+    placed, turned = state.copy(), state.copy()
+    turn_round(turned)
+
+    def fit_from(start):
+        def task(here):
+            state.restore(start)
+            report = run_body(stage, state, target, context, progress if here else None)
+            return report, dataclasses.replace(state.copy(), body=None)  # the body model stays behind
+        return task
+
+    (first, first_state), (second, second_state) = side_by_side([fit_from(placed), fit_from(turned)])
+    first["seconds"] = second["seconds"] = time.perf_counter() - started  # the stage's time is both fits'
+    if first["final_loss"] <= second["final_loss"]:
+        state.restore(first_state)
+        first["turned_round"] = False
+        first["other_final_loss"] = second["final_loss"]
+        return first
+    state.restore(second_state)
+    second["turned_round"] = True
+    second["other_final_loss"] = first["final_loss"]
+    context.notes.append("the person faces the other way than the placement first guessed; kept the turned fit")
+    return second
+
+
+def turn_round(state) -> None:
+    """Turn the state's body half a turn about the vertical through its pelvis, its pose mirrored: seen from
+    behind, the arm raised on one side is the other arm."""
     from scipy.spatial.transform import Rotation
 
-    start = state.copy()
-    first = run_body(stage, state, target, context, progress)
-    first_state = state.copy()
-    state.restore(start)
     with torch.no_grad():
-        # Turn about the vertical through the body's pelvis: R' = R_y(pi) R, t' = R_y(pi)(t - c) + c.
+        # R' = R_y(pi) R, t' = R_y(pi)(t - c) + c.
         pelvis = state.body_output().joints[0, 0]
         turn = Rotation.from_rotvec([0.0, np.pi, 0.0])
         rotation = turn * Rotation.from_rotvec(state.orientation[0].numpy())
         state.orientation.copy_(torch.as_tensor(rotation.as_rotvec(), dtype=state.orientation.dtype)[None])
         half = torch.as_tensor(turn.as_matrix(), dtype=state.translation.dtype)
         state.translation.copy_(((state.translation[0] - pelvis) @ half.T + pelvis)[None])
-        # Seen from behind, the arm raised on one side is the other arm: mirror the pose too.
         state.body_pose.copy_(mirror_pose(state.pose())[:, 1:])
-    second = run_body(stage, state, target, context, progress)
-    both = first["seconds"] + second["seconds"]  # the stage's time is both fits'
-    first["seconds"] = second["seconds"] = both
-    if first["final_loss"] <= second["final_loss"]:
-        state.restore(first_state)
-        first["turned_round"] = False
-        first["other_final_loss"] = second["final_loss"]
-        return first
-    second["turned_round"] = True
-    second["other_final_loss"] = first["final_loss"]
-    context.notes.append("the person faces the other way than the placement first guessed; kept the turned fit")
-    return second
 
 
 class GarmentSamples:

@@ -40,12 +40,27 @@ def search_levels(resolution: int, coarsest: int = 12):
     return max(1, int(round(resolution / 2**levels))), levels
 
 
+def _near_flagged(cells: np.ndarray, flagged: np.ndarray, reach: int = 2) -> np.ndarray:
+    """(M,) bool: which cells (M, 3) lie within `reach` cells of a flagged one (along each axis)."""
+    size = cells.max(0) + 2 * reach + 1
+    offsets = np.stack(np.meshgrid(*[np.arange(-reach, reach + 1)] * 3, indexing="ij"), -1).reshape(-1, 3)
+    near = (cells[flagged][:, None, :] + reach + offsets[None]).reshape(-1, 3)
+    return np.isin(np.ravel_multi_index((cells + reach).T, size), np.ravel_multi_index(near.T, size))
+
+
 def extract_mesh(field, lo, hi, threshold, resolution=256, lipschitz=1.2, chunk=8192,
-                 smooth_iterations=3, keep_fraction=0.1) -> ExtractedMesh:
+                 smooth_iterations=3, keep_fraction=0.1, clip=None) -> ExtractedMesh:
     """Iso-surface at `threshold` of `field` (points (N, 3) float32 numpy -> distances (N,)) in box [lo, hi].
 
     `resolution` cells span the box's longest side (cubic cells); the search starts on a grid of 12-23
     cells (`search_levels`). Components smaller than `keep_fraction` of the largest are dropped.
+
+    clip: the value the field saturates at (a garment's d_max). A saturated corner only says "at least clip",
+    so where clip < threshold + reach no cell could be dropped and a field clipped at 1 cm (shoes) would be
+    evaluated on the whole fine grid (933k evaluations at 128^3 against 59k for an upper garment). There a
+    cell is kept only when a cell within two of it has a corner below 0.9 clip: a surface reaches a cell
+    through neighbours that it passes near corners of. Two, not one: the learned shoe field rises twice as
+    fast as a distance near its surface, and with one neighbour a few cells of a 192^3 shoe were lost.
     """
     lo = np.asarray(lo, np.float64)
     hi = np.asarray(hi, np.float64)
@@ -77,6 +92,8 @@ def extract_mesh(field, lo, hi, threshold, resolution=256, lipschitz=1.2, chunk=
         corner_values = known_values[np.searchsorted(known_keys, unique)][inverse].reshape(-1, 8)
         reach = lipschitz * step * voxel * np.sqrt(3) / 2
         active = corner_values.min(1) < threshold + reach
+        if clip is not None and clip < threshold + reach and len(cells):
+            active &= _near_flagged(cells, corner_values.min(1) < 0.9 * clip)
         cells = cells[active]
         if level < levels:
             cells = (cells[:, None, :] * 2 + CORNERS[None]).reshape(-1, 3)

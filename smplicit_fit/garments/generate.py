@@ -73,7 +73,8 @@ def garment_mesh(model: GarmentModel, body, shape: torch.Tensor, z, resolution: 
     lo, hi = model.box(body, shape)
     level = max(model.threshold, 0.8 * float((hi - lo).max()) / resolution)
     with parametrize.cached():  # the weight-normalised weights, computed once for all evaluations
-        extracted = extract_mesh(udf_function(model, body, shape, z, bf16), lo, hi, level, resolution=resolution)
+        extracted = extract_mesh(udf_function(model, body, shape, z, bf16), lo, hi, level, resolution=resolution,
+                                 clip=model.d_max)
         vertices, faces = extracted.vertices, extracted.faces
         if tighten and len(vertices):
             vertices = tighten_shell(model, body, shape, z, vertices, model.threshold / 3, max_step=0.5 * level, bf16=bf16)
