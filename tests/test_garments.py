@@ -120,7 +120,7 @@ def test_extraction_of_a_sphere_shell_matches_within_half_a_voxel():
 
 @pytest.mark.parametrize("resolution", [128, 192])
 def test_a_clipped_field_is_searched_coarse_to_fine(resolution):
-    """Clipped at 1 cm (as the shoes' field is), no cell above 1.3 cm can be dropped by the distance bound
+    """Clipped at 1 cm (as the shoes' field is), no cell wider than 7 mm can be dropped by the distance bound
     alone; the clip rule drops most of them and the shell comes out the same."""
     radius, threshold, clip = 0.1, 0.003, 0.01
 
