@@ -234,7 +234,7 @@ def run_garments(stage: Stage, state, target, context, progress=None) -> StageRe
             with network_precision():
                 if body_free:
                     points = torch.cat(points_of[cls])[None]
-                    clusters = canonical[model.pose_kind].vertices[:, model.cluster_indices]
+                    clusters = model.clusters(body, shape, canonical=canonical[model.pose_kind])
                     predicted = model.garment_udf(points, body, shape.float(), z, clusters=clusters)[0].float()
                 else:
                     rows = torch.as_tensor(np.concatenate([picks[cls][0], len(samples[cls].surface) + picks[cls][1]]))

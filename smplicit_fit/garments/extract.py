@@ -91,9 +91,10 @@ def extract_mesh(field, lo, hi, threshold, resolution=256, lipschitz=1.2, chunk=
             known_keys, known_values = known_keys[order], known_values[order]
         corner_values = known_values[np.searchsorted(known_keys, unique)][inverse].reshape(-1, 8)
         reach = lipschitz * step * voxel * np.sqrt(3) / 2
-        active = corner_values.min(1) < threshold + reach
+        smallest = corner_values.min(1)
+        active = smallest < threshold + reach
         if clip is not None and clip < threshold + reach and len(cells):
-            active &= _near_flagged(cells, corner_values.min(1) < 0.9 * clip)
+            active &= _near_flagged(cells, smallest < 0.9 * clip)
         cells = cells[active]
         if level < levels:
             cells = (cells[:, None, :] * 2 + CORNERS[None]).reshape(-1, 3)

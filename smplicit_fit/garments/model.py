@@ -89,9 +89,11 @@ class GarmentModel(torch.nn.Module):
         return self.cut_dim + self.style_dim
 
     # --- the body-relative encoding ----------------------------------------------------------------------------
-    def clusters(self, body, shape: torch.Tensor) -> torch.Tensor:
-        """Cluster vertices (B, K, 3) of the shaped body in this class's canonical pose; differentiable in shape."""
-        return body.canonical(shape, self.pose_kind)[:, self.cluster_indices]
+    def clusters(self, body, shape: torch.Tensor, canonical=None) -> torch.Tensor:
+        """Cluster vertices (B, K, 3) of the shaped body in this class's canonical pose; differentiable in shape.
+        canonical: the body's canonical_output(shape, pose_kind), where the caller has it already."""
+        vertices = body.canonical(shape, self.pose_kind) if canonical is None else canonical.vertices
+        return vertices[:, self.cluster_indices]
 
     def check_body(self, body) -> None:
         if body.name != self.body_model and not (self.body_model == "anny" and body.name == "anny"):
