@@ -124,6 +124,11 @@ class BodyModel(torch.nn.Module):
         maps = skinning.compose_affine(posed.transforms, skinning.invert_affine(canonical.transforms))
         return canonical, posed, maps
 
+    def pose_maps(self, shape, pose, transl=None, kind: str = "t_pose"):
+        """(canonical vertices (B, V, 3), per-vertex maps canonical pose `kind` -> posed (B, V, 3, 4))."""
+        canonical, _, maps = self._canonical_to_posed(shape, pose, transl, kind)
+        return canonical.vertices, maps
+
     def pose_points(self, points_canonical, shape, pose, transl=None, kind: str = "t_pose"):
         """Points (B, N, 3) on or near the body in the canonical pose `kind` -> the posed body's frame.
 

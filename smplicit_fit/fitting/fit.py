@@ -16,14 +16,14 @@ from ..body import FITTING_JOINTS, load_body_model
 from ..determinism import deterministic_kernels
 from ..errors import InputError
 from ..garment_classes import CLASSES, IGNORE_LABEL, LABELS
-from ..garments.generate import garment_mesh, pose_mesh
+from ..garments.generate import canonical_displacement, garment_mesh, pose_mesh
 from ..garments.model import load_garment_model
 from ..garments.precision import network_precision
 from ..garments.reconstruct import best_stored_code
 from ..outfit import GarmentFit, Outfit
 from ..scans import read_scan
 from ..wardrobe.fields import MeshDistance
-from . import segment
+from . import layering, segment
 from .losses import BodyTerms
 from .parallel import side_by_side
 from .recipe import Recipe, load_recipe
@@ -272,6 +272,22 @@ def _choose_garments(body, state, target, context, garments, models):
     context.start_errors = {cls: surface_error_mm(m, body, state, context.check_samples[cls]) for cls, m in context.models.items()}
 
 
+def _tuck_under(body, extracted, models, body_posed, target, shape, pose, translation, notes):
+    """Lower (in place) the vertices of garments that come out through one worn over them (`layering`)."""
+    moves = layering.tuck_under({cls: (posed.vertices, posed.faces) for cls, (_, posed) in extracted.items()}, body_posed, body.faces,
+                                target.points, target.labels)
+    for cls, move in moves.items():
+        moved = np.linalg.norm(move, axis=1) > 0
+        if not moved.any():
+            continue
+        canonical, posed = extracted[cls]
+        canonical.vertices = canonical.vertices + canonical_displacement(models[cls], body, canonical, move, shape, pose,
+                                                                         translation)
+        posed.vertices = posed.vertices + move
+        notes.append(f"{cls}: {moved.mean():.1%} of its vertices lowered under the garment worn over them "
+                     f"(up to {1000 * np.linalg.norm(move, axis=1).max():.0f} mm)")
+
+
 def _assemble(body, state, target, scan, context, recipe, seed, started) -> Outfit:
     to_scan = np.asarray(scan.to_source, np.float64)
 
@@ -290,13 +306,18 @@ def _assemble(body, state, target, scan, context, recipe, seed, started) -> Outf
     # The garments extracted side by side, one thread each: one thread takes 1.47x the time of two (10.3
     # against 7.0 s for three garments at 192^3), so two at once on two cores finish 1.36x sooner.
     meshes = side_by_side([extraction(model) for model in context.models.values()])
-    fits = []
+    extracted = {}
     for (cls, model), canonical in zip(context.models.items(), meshes):
-        z = state.codes[cls].detach()[0]
         if len(canonical.faces) == 0:
             context.notes.append(f"{cls}: the fitted code gives no surface; not written")
             continue
-        posed = pose_mesh(model, body, canonical, shape, pose, state.translation)
+        extracted[cls] = (canonical, pose_mesh(model, body, canonical, shape, pose, state.translation))
+    if target.labels is not None and len(extracted) > 1:
+        _tuck_under(body, extracted, context.models, body_posed, target, shape, pose, state.translation, context.notes)
+    fits = []
+    for cls, (canonical, posed) in extracted.items():
+        model = context.models[cls]
+        z = state.codes[cls].detach()[0]
         class_points = target.points[target.class_points(cls)]
         metrics = garment_metrics(posed.vertices, posed.faces, class_points)
         metrics["surface_mm_start"] = context.start_errors[cls]

@@ -5,6 +5,7 @@ import numpy as np
 import torch
 from torch.nn.utils import parametrize
 
+from ..body import skinning
 from .extract import extract_mesh
 from .model import GarmentModel
 from .precision import network_precision
@@ -91,3 +92,17 @@ def pose_mesh(model: GarmentModel, body, mesh: GarmentMesh, shape, pose, transl=
         points = torch.as_tensor(mesh.vertices, dtype=body.dtype)[None]
         posed = body.pose_points(points, shape, pose, transl, kind=model.pose_kind)[0].numpy()
     return GarmentMesh(mesh.cls, posed.astype(np.float64), mesh.faces, mesh.evaluations, mesh.components)
+
+
+def canonical_displacement(model: GarmentModel, body, mesh: GarmentMesh, displacement: np.ndarray, shape, pose,
+                           transl=None) -> np.ndarray:
+    """The canonical-frame displacement (V, 3) of canonical `mesh` that moves its posed vertices (`pose_mesh`)
+    by `displacement` (V, 3): each vertex's skinning map inverted, so that an edited posed garment poses the
+    same way again."""
+    with torch.no_grad():
+        canonical, maps = body.pose_maps(shape, pose, transl, model.pose_kind)
+        points = torch.as_tensor(mesh.vertices, dtype=body.dtype)[None]
+        linear = skinning.gather_vertex_transforms(maps, skinning.nearest_vertices(canonical, points))[0, :, :, :3]
+        moved = torch.linalg.solve(linear, torch.as_tensor(displacement, dtype=body.dtype)[..., None])[..., 0]
+    return moved.numpy().astype(np.float64)
+

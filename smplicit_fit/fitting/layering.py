@@ -1,0 +1,88 @@
+"""Garments worn under others kept under them: where the scan shows garment B, no other garment may show
+through it.
+
+Each garment is fitted on its own scan points; where it is hidden (a trouser waist under a jacket) nothing
+but its model's prior places it, and it may come out through the outer garment's shell: a band of trousers
+across a jacket's back. Heights are measured along the posed body's vertex normals: at each body vertex, the
+outer garment's lowest height (its shell's inner side), and any vertex of a garment hidden there (its nearest
+scan point is labelled B) is lowered to `gap` under it, never into the body. Fitting is not changed; the
+written meshes are, posed and canonical alike.
+"""
+import numpy as np
+import trimesh
+from scipy import sparse
+from scipy.spatial import cKDTree
+
+from ..garment_classes import LABELS
+
+GAP = 0.0015  # between the inner garment and the outer one's inner side: shells are 1 mm either side of a surface
+FLOOR = 0.001  # the lowest height over the body that a lowered vertex is given
+
+
+def tuck_under(garments: dict, body_vertices: np.ndarray, body_faces: np.ndarray, points: np.ndarray, labels: np.ndarray,
+               gap: float = GAP, spread: int = 3) -> dict:
+    """{class: (V, 3) displacement} for posed garment meshes {class: (vertices (V, 3), faces)} on the posed
+    body, given the scan's fitting points (N, 3) and their labels (N,). Garments that nothing covers get
+    zeros. Each lowering is spread `spread` rings over the garment's own mesh (never made smaller), so that
+    edges where the scan's labels change are dented smoothly, not torn vertex by vertex."""
+    body = trimesh.Trimesh(body_vertices, body_faces, process=False)
+    normals = np.asarray(body.vertex_normals)
+    body_tree = cKDTree(body_vertices)
+    edges = body.edges_unique
+    nearest_body, height = {}, {}
+    for cls, (vertices, _) in garments.items():
+        _, k = body_tree.query(vertices, workers=-1)
+        nearest_body[cls] = k
+        height[cls] = ((vertices - body_vertices[k]) * normals[k]).sum(1)
+    inner = {cls: _inner_heights(nearest_body[cls], height[cls], len(body_vertices), edges) for cls in garments}
+    scan_label = labels[cKDTree(points).query(np.concatenate([v for v, _ in garments.values()]), workers=-1)[1]]
+    under = dict(zip(garments, np.split(scan_label, np.cumsum([len(v) for v, _ in garments.values()])[:-1])))
+    # excess[a, b]: how far each vertex of a comes out of b's inner side where the scan shows b (0 elsewhere).
+    excess = {}
+    for cls in garments:
+        floor = np.minimum(height[cls], FLOOR)
+        for outer in garments:
+            if outer != cls:
+                limit = np.where(under[cls] == LABELS[outer], inner[outer][nearest_body[cls]] - gap, np.inf)
+                excess[cls, outer] = np.maximum(height[cls] - np.maximum(limit, floor), 0.0)
+    out = {}
+    for cls, (vertices, faces) in garments.items():
+        lower = np.zeros(len(vertices))
+        for outer in garments:
+            # One order per pair, the one the scan shows more of: a fitted jacket hem a little longer than the
+            # scan's lies over the trousers, it is not tucked into them.
+            if outer != cls and np.count_nonzero(excess[cls, outer]) > np.count_nonzero(excess[outer, cls]):
+                lower = np.maximum(lower, excess[cls, outer])
+        lower = _spread(lower, faces, spread)
+        lower = np.minimum(lower, np.maximum(height[cls] - np.minimum(height[cls], FLOOR), 0.0))
+        out[cls] = -lower[:, None] * normals[nearest_body[cls]]
+    return out
+
+
+def _inner_heights(nearest, height, count, edges, fill_rounds=2) -> np.ndarray:
+    """(count,) per body vertex: the lowest height of the garment vertices nearest to it (inf where none);
+    vertices without one get their neighbours' lowest (along `edges` (E, 2)), `fill_rounds` rings deep, so
+    the finer garment mesh leaves no uncovered body vertex inside what it covers."""
+    inner = np.full(count, np.inf)
+    np.minimum.at(inner, nearest, height)
+    for _ in range(fill_rounds):
+        ring = inner.copy()
+        np.minimum.at(ring, edges[:, 0], inner[edges[:, 1]])
+        np.minimum.at(ring, edges[:, 1], inner[edges[:, 0]])
+        inner = np.where(np.isfinite(inner), inner, ring)
+    return inner
+
+
+def _spread(values, faces, rounds) -> np.ndarray:
+    """values (V,) >= 0 on a mesh, each round the larger of a vertex's own and its neighbours' mean."""
+    if rounds == 0 or not np.any(values):
+        return values
+    edges = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
+    edges = np.concatenate([edges, edges[:, ::-1]])
+    adjacency = sparse.csr_matrix((np.ones(len(edges)), (edges[:, 0], edges[:, 1])), shape=(len(values),) * 2)
+    adjacency.data[:] = 1.0  # repeated edges count once
+    degree = np.maximum(np.asarray(adjacency.sum(1)).ravel(), 1.0)
+    for _ in range(rounds):
+        values = np.maximum(values, adjacency @ values / degree)
+    return values
+
