@@ -85,4 +85,3 @@ def _spread(values, faces, rounds) -> np.ndarray:
     for _ in range(rounds):
         values = np.maximum(values, adjacency @ values / degree)
     return values
-

@@ -105,4 +105,3 @@ def canonical_displacement(model: GarmentModel, body, mesh: GarmentMesh, displac
         linear = skinning.gather_vertex_transforms(maps, skinning.nearest_vertices(canonical, points))[0, :, :, :3]
         moved = torch.linalg.solve(linear, torch.as_tensor(displacement, dtype=body.dtype)[..., None])[..., 0]
     return moved.numpy().astype(np.float64)
-
