@@ -11,6 +11,8 @@ import torch
 
 from smplicit_fit.fitting.fit import fit_scan
 from smplicit_fit.fitting.recipe import load_recipe
+from smplicit_fit.garments.generate import GarmentMesh, pose_mesh
+from smplicit_fit.garments.model import load_garment_model
 from smplicit_fit.outfit import Outfit, validate_folder
 from smplicit_fit.scans import read_scan, write_scan_ply
 from smplicit_fit.wardrobe import scans
@@ -58,6 +60,21 @@ def test_outfit_folder_validates_and_reloads(fitted, scan_folder, tmp_path):
     assert any("upper.ply" in p for p in validate_folder(str(folder)))
 
 
+def test_canonical_garments_pose_to_the_written_ones(fitted, anny_body):
+    """The written garments are what their canonical meshes give when posed again, so that an edited or
+    re-posed outfit starts from the same meshes (layering moves both: test_layering checks its maps)."""
+    shape = torch.as_tensor([fitted.shape], dtype=anny_body.dtype)
+    pose = torch.as_tensor([fitted.pose], dtype=anny_body.dtype)
+    translation = torch.as_tensor([fitted.translation], dtype=anny_body.dtype)
+    to_scan = np.asarray(fitted.to_scan)
+    for garment in fitted.garments:
+        model = load_garment_model(garment.cls)
+        mesh = GarmentMesh(garment.cls, garment.canonical_vertices, garment.canonical_faces)
+        posed = pose_mesh(model, anny_body, mesh, shape, pose, translation).vertices @ to_scan[:3, :3].T + to_scan[:3, 3]
+        error = np.linalg.norm(posed - garment.vertices, axis=1)
+        assert np.median(error) < 1e-5 and np.mean(error < 1e-3) > 0.99, garment.cls
+
+
 def test_same_seed_same_outfit(scan_folder, fitted):
     """Same seed, same numbers to the last bit (a one-rounding difference grows to 1e-3 in a code within a
     stage, so only exact equality tells reproducible from not); another seed gives another fit."""
@@ -84,6 +101,7 @@ def test_unlabelled_scan_is_segmented(scan_folder, segment_stages):
     assert outfit.labels is not None and len(outfit.labels) == len(truth)
     assert np.mean(outfit.labels == truth) > 0.7
     assert sum("segmented" in note for note in outfit.info["notes"]) == 1
+    assert not any("lowered under" in note for note in outfit.info["notes"])  # its own labels are not trusted for that
     assert [s["kind"] for s in outfit.info["stages"]].count("segment") == segment_stages
 
 

@@ -49,6 +49,7 @@ class FitContext:
     support: np.ndarray | None = None  # (V,) bool: scan vertices on a pedestal or floor, left out of the fit
     start_errors: dict = field(default_factory=dict)
     segment_notes: list = field(default_factory=list)  # the latest segmentation's notes (also in `notes`)
+    labels_given: bool = False  # the scan came with labels (not segmented by the fit)
 
 
 def read_joints(path: str) -> dict:
@@ -141,6 +142,7 @@ def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=No
                          support=support)
 
     labelled = target.labels is not None
+    context.labels_given = labelled
     if not labelled:
         # Until the scan is segmented every point may be skin: the robust skin term pulls the body towards the
         # scan, the inside term keeps it under the clothes. (Counting every point as cloth instead leaves the
@@ -312,7 +314,9 @@ def _assemble(body, state, target, scan, context, recipe, seed, started) -> Outf
             context.notes.append(f"{cls}: the fitted code gives no surface; not written")
             continue
         extracted[cls] = (canonical, pose_mesh(model, body, canonical, shape, pose, state.translation))
-    if target.labels is not None and len(extracted) > 1:
+    # Only with labels that came with the scan: where the fit segmented it, patches of wrong labels would
+    # tuck a top into trousers patch by patch (a segmented statue came out with a ragged waist).
+    if context.labels_given and len(extracted) > 1:
         _tuck_under(body, extracted, context.models, body_posed, target, shape, pose, state.translation, context.notes)
     fits = []
     for cls, (canonical, posed) in extracted.items():

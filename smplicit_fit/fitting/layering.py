@@ -5,8 +5,10 @@ Each garment is fitted on its own scan points; where it is hidden (a trouser wai
 but its model's prior places it, and it may come out through the outer garment's shell: a band of trousers
 across a jacket's back. Heights are measured along the posed body's vertex normals: at each body vertex, the
 outer garment's lowest height (its shell's inner side), and any vertex of a garment hidden there (its nearest
-scan point is labelled B) is lowered to `gap` under it, never into the body. Fitting is not changed; the
-written meshes are, posed and canonical alike.
+scan point is labelled B) is lowered to `gap` under it, never into the body. Each pair of garments gets one
+order, the one the scan shows more of: a fitted jacket hem a little longer than the scan's stays over the
+trousers, a shirt tucked into trousers stays under them. Fitting is not changed; the written meshes are,
+posed and canonical alike.
 """
 import numpy as np
 import trimesh
@@ -49,8 +51,7 @@ def tuck_under(garments: dict, body_vertices: np.ndarray, body_faces: np.ndarray
     for cls, (vertices, faces) in garments.items():
         lower = np.zeros(len(vertices))
         for outer in garments:
-            # One order per pair, the one the scan shows more of: a fitted jacket hem a little longer than the
-            # scan's lies over the trousers, it is not tucked into them.
+            # One order per pair: the one with more vertices to lower.
             if outer != cls and np.count_nonzero(excess[cls, outer]) > np.count_nonzero(excess[outer, cls]):
                 lower = np.maximum(lower, excess[cls, outer])
         lower = _spread(lower, faces, spread)
