@@ -49,7 +49,6 @@ class FitContext:
     support: np.ndarray | None = None  # (V,) bool: scan vertices on a pedestal or floor, left out of the fit
     start_errors: dict = field(default_factory=dict)
     segment_notes: list = field(default_factory=list)  # the latest segmentation's notes (also in `notes`)
-    labels_given: bool = False  # the scan came with labels (not segmented by the fit)
 
 
 def read_joints(path: str) -> dict:
@@ -142,7 +141,6 @@ def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=No
                          support=support)
 
     labelled = target.labels is not None
-    context.labels_given = labelled
     if not labelled:
         # Until the scan is segmented every point may be skin: the robust skin term pulls the body towards the
         # scan, the inside term keeps it under the clothes. (Counting every point as cloth instead leaves the
@@ -279,15 +277,15 @@ def _tuck_under(body, extracted, models, body_posed, target, shape, pose, transl
     moves = layering.tuck_under({cls: (posed.vertices, posed.faces) for cls, (_, posed) in extracted.items()}, body_posed, body.faces,
                                 target.points, target.labels)
     for cls, move in moves.items():
-        moved = np.linalg.norm(move, axis=1) > 0
-        if not moved.any():
+        distance = np.linalg.norm(move, axis=1)
+        if not distance.any():
             continue
         canonical, posed = extracted[cls]
         canonical.vertices = canonical.vertices + canonical_displacement(models[cls], body, canonical, move, shape, pose,
                                                                          translation)
         posed.vertices = posed.vertices + move
-        notes.append(f"{cls}: {moved.mean():.1%} of its vertices lowered under the garment worn over them "
-                     f"(up to {1000 * np.linalg.norm(move, axis=1).max():.0f} mm)")
+        notes.append(f"{cls}: {np.mean(distance > 0):.1%} of its vertices lowered under the garment worn over them "
+                     f"(up to {1000 * distance.max():.0f} mm)")
 
 
 def _assemble(body, state, target, scan, context, recipe, seed, started) -> Outfit:
@@ -316,7 +314,7 @@ def _assemble(body, state, target, scan, context, recipe, seed, started) -> Outf
         extracted[cls] = (canonical, pose_mesh(model, body, canonical, shape, pose, state.translation))
     # Only with labels that came with the scan: where the fit segmented it, patches of wrong labels would
     # tuck a top into trousers patch by patch (a segmented statue came out with a ragged waist).
-    if context.labels_given and len(extracted) > 1:
+    if scan.labels is not None and len(extracted) > 1:
         _tuck_under(body, extracted, context.models, body_posed, target, shape, pose, state.translation, context.notes)
     fits = []
     for cls, (canonical, posed) in extracted.items():

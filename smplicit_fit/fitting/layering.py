@@ -12,7 +12,6 @@ posed and canonical alike.
 """
 import numpy as np
 import trimesh
-from scipy import sparse
 from scipy.spatial import cKDTree
 
 from ..garment_classes import LABELS
@@ -40,13 +39,13 @@ def tuck_under(garments: dict, body_vertices: np.ndarray, body_faces: np.ndarray
     scan_label = labels[cKDTree(points).query(np.concatenate([v for v, _ in garments.values()]), workers=-1)[1]]
     under = dict(zip(garments, np.split(scan_label, np.cumsum([len(v) for v, _ in garments.values()])[:-1])))
     # excess[a, b]: how far each vertex of a comes out of b's inner side where the scan shows b (0 elsewhere).
+    floor = {cls: np.minimum(height[cls], FLOOR) for cls in garments}  # a vertex is never lowered below it
     excess = {}
     for cls in garments:
-        floor = np.minimum(height[cls], FLOOR)
         for outer in garments:
             if outer != cls:
                 limit = np.where(under[cls] == LABELS[outer], inner[outer][nearest_body[cls]] - gap, np.inf)
-                excess[cls, outer] = np.maximum(height[cls] - np.maximum(limit, floor), 0.0)
+                excess[cls, outer] = np.maximum(height[cls] - np.maximum(limit, floor[cls]), 0.0)
     out = {}
     for cls, (vertices, faces) in garments.items():
         lower = np.zeros(len(vertices))
@@ -55,7 +54,7 @@ def tuck_under(garments: dict, body_vertices: np.ndarray, body_faces: np.ndarray
             if outer != cls and np.count_nonzero(excess[cls, outer]) > np.count_nonzero(excess[outer, cls]):
                 lower = np.maximum(lower, excess[cls, outer])
         lower = _spread(lower, faces, spread)
-        lower = np.minimum(lower, np.maximum(height[cls] - np.minimum(height[cls], FLOOR), 0.0))
+        lower = np.minimum(lower, height[cls] - floor[cls])
         out[cls] = -lower[:, None] * normals[nearest_body[cls]]
     return out
 
@@ -78,11 +77,8 @@ def _spread(values, faces, rounds) -> np.ndarray:
     """values (V,) >= 0 on a mesh, each round the larger of a vertex's own and its neighbours' mean."""
     if rounds == 0 or not np.any(values):
         return values
-    edges = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
-    edges = np.concatenate([edges, edges[:, ::-1]])
-    adjacency = sparse.csr_matrix((np.ones(len(edges)), (edges[:, 0], edges[:, 1])), shape=(len(values),) * 2)
-    adjacency.data[:] = 1.0  # repeated edges count once
-    degree = np.maximum(np.asarray(adjacency.sum(1)).ravel(), 1.0)
+    mesh = trimesh.Trimesh(np.zeros((len(values), 3)), faces, process=False)
+    neighbour_mean = trimesh.smoothing.laplacian_calculation(mesh, equal_weight=True).tocsr()
     for _ in range(rounds):
-        values = np.maximum(values, adjacency @ values / degree)
+        values = np.maximum(values, neighbour_mean @ values)
     return values
