@@ -23,7 +23,7 @@ import torch
 from scipy.spatial.transform import Rotation
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import write_result  # noqa: E402
+from common import StolenShare, write_result  # noqa: E402
 
 from smplicit_fit.bench.run import make_data  # noqa: E402
 from smplicit_fit.fitting.fit import fit_scan  # noqa: E402
@@ -50,6 +50,11 @@ def turned(scan, yaw: float, upside_down: bool):
     return dataclasses.replace(scan, points=points, normals=normals, to_source=scan.to_source @ np.linalg.inv(matrix)), matrix
 
 
+def _median_or_none(values):
+    values = [v for v in values if v is not None]
+    return float(np.median(values)) if values else None
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--scans", type=int, default=6)
@@ -72,15 +77,18 @@ def main():
         row = {"name": os.path.basename(folder), "vertices": len(scan.points), "garments": [g["class"] for g in outfit_truth["garments"]]}
         for recipe in ("scan", "scan-fast"):
             started = time.perf_counter()
-            outfit = fit_scan(scan=scan, recipe=recipe, seed=args.seed)
+            with StolenShare() as stolen:
+                outfit = fit_scan(scan=scan, recipe=recipe, seed=args.seed)
             seconds = time.perf_counter() - started
             row[recipe] = {
                 "seconds": seconds,
+                "cpu_stolen_share": stolen.share,
                 "body_error_mm": body_error_mm(outfit, arrays["body_vertices"]),
                 "scan_to_garment_mm": {g.cls: g.metrics["scan_to_garment_mm"] for g in outfit.garments},
                 "garment_to_scan_mm": {g.cls: g.metrics["garment_to_scan_mm"] for g in outfit.garments},
             }
-            print(f"{row['name']} {recipe:9s} {seconds:5.1f} s, body {row[recipe]['body_error_mm']:.1f} mm, "
+            steal = "" if stolen.share is None else f" ({stolen.share:.0%} of the CPU taken by the host)"
+            print(f"{row['name']} {recipe:9s} {seconds:5.1f} s{steal}, body {row[recipe]['body_error_mm']:.1f} mm, "
                   + ", ".join(f"{c} {d:.1f}" for c, d in row[recipe]["scan_to_garment_mm"].items()), flush=True)
         result["scans"].append(row)
 
@@ -132,6 +140,7 @@ def main():
                 per_class.setdefault(cls, []).append(d)
         summary[recipe] = {
             "seconds_median": float(np.median([r["seconds"] for r in rows])),
+            "cpu_stolen_share_median": _median_or_none([r.get("cpu_stolen_share") for r in rows]),
             "body_error_mm_median": float(np.median([r["body_error_mm"] for r in rows])),
             "scan_to_garment_mm_median": {c: float(np.median(v)) for c, v in per_class.items()},
         }

@@ -36,6 +36,35 @@ def machine():
     }
 
 
+class StolenShare:
+    """Share of the machine's CPU time the host took for other guests (`steal` in /proc/stat) while the
+    block ran: on a shared virtual machine a fit's wall time grows with it, so a time is quoted with it.
+    None where /proc/stat has no steal column (not Linux)."""
+
+    def __enter__(self):
+        self.start = _cpu_times()
+        return self
+
+    def __exit__(self, *exc):
+        end = _cpu_times()
+        if self.start is None or end is None:
+            self.share = None
+        else:
+            total = sum(end) - sum(self.start)
+            self.share = (end[7] - self.start[7]) / total if total > 0 else 0.0
+        return False
+
+
+def _cpu_times():
+    try:
+        with open("/proc/stat") as handle:
+            fields = handle.readline().split()
+    except OSError:
+        return None
+    # cpu user nice system idle iowait irq softirq steal [guest guest_nice]; guest time is in user already.
+    return [int(v) for v in fields[1:9]] if fields and fields[0] == "cpu" and len(fields) >= 9 else None
+
+
 def median_time(fn, repeats=15, warmup=2):
     """Median and spread (seconds) of `repeats` calls after `warmup` calls."""
     for _ in range(warmup):

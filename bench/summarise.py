@@ -87,7 +87,9 @@ def main():
             for recipe in ("scan", "scan-fast"):
                 if recipe in s:
                     per = ", ".join(f"{c} {v:.1f} mm" for c, v in s[recipe]["scan_to_garment_mm_median"].items())
-                    lines.append(f"| {recipe} | {s[recipe]['seconds_median']:.0f} s | {s[recipe]['body_error_mm_median']:.1f} mm | {per} |")
+                    stolen = s[recipe].get("cpu_stolen_share_median")
+                    busy = "" if stolen is None else f" ({100 * stolen:.0f}% of the CPU taken by the host)"
+                    lines.append(f"| {recipe} | {s[recipe]['seconds_median']:.0f} s{busy} | {s[recipe]['body_error_mm_median']:.1f} mm | {per} |")
             lines.append("")
         if "robust_success" in s:
             lines.append(f"Arbitrary yaw / either up axis: {100 * s['robust_success']:.0f}% of {len(fit['robust'])} scans with body "

@@ -54,23 +54,27 @@ class BodyTerms:
         vertices = out.vertices[0]
         terms = {}
         need_normals = weights.get("skin", 0) > 0 or weights.get("garment_attract", 0) > 0
-        normals = vertex_normals(vertices, self.faces) if need_normals else None
-        tree = cKDTree(vertices.detach().cpu().numpy()) if need_normals or weights.get("coverage", 0) > 0 else None
+        # Normals held fixed within a step, as point-to-plane ICP linearises: their gradient moves the fit
+        # little and costs a tenth of a body step (area-weighted cross products back through every face).
+        normals = vertex_normals(vertices.detach(), self.faces) if need_normals else None
+        tree = cKDTree(vertices.detach().cpu().numpy()) if need_normals else None
         if weights.get("skin", 0) > 0 and len(self.skin):
             pick = self.skin[rng.integers(0, len(self.skin), min(n_points, len(self.skin)))]
             terms["skin"] = CM2 * self._to_body(pick, vertices, normals, tree, plane=0.8)
         if weights.get("garment_attract", 0) > 0 and len(self.clothed):
             pick = self.clothed[rng.integers(0, len(self.clothed), min(n_points, len(self.clothed)))]
             terms["garment_attract"] = CM2 * self._to_body(pick, vertices, normals, tree, plane=0.0)
-        if weights.get("inside", 0) > 0:
+        if weights.get("inside", 0) > 0 or weights.get("coverage", 0) > 0:
+            # One sample of body vertices and one scan query serve both terms.
             sample = torch.as_tensor(rng.integers(0, len(vertices), min(n_points, len(vertices))))
-            outside = self.target.signed_offsets(vertices[sample])
-            terms["inside"] = CM2 * geman_mcclure(torch.relu(outside), self.robust_scale).mean()
-        if weights.get("coverage", 0) > 0:
-            sample = torch.as_tensor(rng.integers(0, len(vertices), min(n_points, len(vertices))))
-            _, index = self.target.tree.query(vertices[sample].detach().cpu().numpy(), workers=-1)
-            anchor = torch.as_tensor(self.target.points[index], dtype=vertices.dtype)
-            terms["coverage"] = CM2 * geman_mcclure((vertices[sample] - anchor).norm(dim=-1), self.robust_scale).mean()
+            sampled = vertices[sample]
+            _, index = self.target.tree.query(sampled.detach().cpu().numpy(), workers=-1)
+            if weights.get("inside", 0) > 0:
+                outside = self.target.signed_offsets(sampled, index)
+                terms["inside"] = CM2 * geman_mcclure(torch.relu(outside), self.robust_scale).mean()
+            if weights.get("coverage", 0) > 0:
+                anchor = torch.as_tensor(self.target.points[index], dtype=vertices.dtype)
+                terms["coverage"] = CM2 * geman_mcclure((sampled - anchor).norm(dim=-1), self.robust_scale).mean()
         if weights.get("joints", 0) > 0 and self.joints is not None:
             mask, positions = self.joints
             terms["joints"] = CM2 * (out.joints[0][mask] - positions[mask]).square().sum(-1).mean()

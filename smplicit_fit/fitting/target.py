@@ -67,10 +67,11 @@ class ScanTarget:
             self.class_trees[cls] = cKDTree(self.points[self.class_points(cls)])
         return self.class_trees[cls]
 
-    def signed_offsets(self, query: torch.Tensor) -> torch.Tensor:
+    def signed_offsets(self, query: torch.Tensor, index=None) -> torch.Tensor:
         """Signed distance (N,) of query points (N, 3) to the scan's tangent plane at their nearest scan
-        point: positive outside the scan. Differentiable in the queries."""
-        _, index = self.tree.query(query.detach().cpu().numpy(), workers=-1)
+        point (`index`, when the caller has it): positive outside the scan. Differentiable in the queries."""
+        if index is None:
+            _, index = self.tree.query(query.detach().cpu().numpy(), workers=-1)
         anchor = torch.as_tensor(self.points[index], dtype=query.dtype)
         normal = torch.as_tensor(self.normals[index], dtype=query.dtype)
         return ((query - anchor) * normal).sum(-1)
