@@ -6,8 +6,8 @@ but its model's prior places it, and it may come out through the outer garment's
 across a jacket's back. Heights are measured along the posed body's vertex normals: at each body vertex, the
 outer garment's lowest height (its shell's inner side), and any vertex of a garment hidden there (its nearest
 scan point is labelled B) is lowered to `gap` under it, never into the body. Each pair of garments gets one
-order, the one the scan shows more of: a fitted jacket hem a little longer than the scan's stays over the
-trousers, a shirt tucked into trousers stays under them. Fitting is not changed; the written meshes are,
+order, the one that lowers more vertices: a fitted jacket hem a little longer than the scan's stays over
+the trousers, a shirt tucked into trousers stays under them. Fitting is not changed; the written meshes are,
 posed and canonical alike.
 """
 import numpy as np

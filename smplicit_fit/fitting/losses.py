@@ -68,7 +68,7 @@ class BodyTerms:
             # One sample of body vertices and one scan query serve both terms.
             sample = torch.as_tensor(rng.integers(0, len(vertices), min(n_points, len(vertices))))
             sampled = vertices[sample]
-            _, index = self.target.tree.query(sampled.detach().cpu().numpy(), workers=-1)
+            index = self.target.nearest(sampled)
             if weights.get("inside", 0) > 0:
                 outside = self.target.signed_offsets(sampled, index)
                 terms["inside"] = CM2 * geman_mcclure(torch.relu(outside), self.robust_scale).mean()

@@ -67,11 +67,15 @@ class ScanTarget:
             self.class_trees[cls] = cKDTree(self.points[self.class_points(cls)])
         return self.class_trees[cls]
 
+    def nearest(self, query: torch.Tensor) -> np.ndarray:
+        """Index (N,) of the scan point nearest to each query point (N, 3)."""
+        return self.tree.query(query.detach().cpu().numpy(), workers=-1)[1]
+
     def signed_offsets(self, query: torch.Tensor, index=None) -> torch.Tensor:
         """Signed distance (N,) of query points (N, 3) to the scan's tangent plane at their nearest scan
         point (`index`, when the caller has it): positive outside the scan. Differentiable in the queries."""
         if index is None:
-            _, index = self.tree.query(query.detach().cpu().numpy(), workers=-1)
+            index = self.nearest(query)
         anchor = torch.as_tensor(self.points[index], dtype=query.dtype)
         normal = torch.as_tensor(self.normals[index], dtype=query.dtype)
         return ((query - anchor) * normal).sum(-1)
