@@ -1,13 +1,15 @@
 """Segmentation of unlabelled scans: pants or skirt, decided by the garment models; bare feet or shoes;
-bare forearms."""
+bare forearms; garments the scan does not show."""
 import numpy as np
 import pytest
 import trimesh
 from scipy.spatial import cKDTree
 
 from smplicit_fit.body import PART_INDEX
-from smplicit_fit.fitting.segment import (SHOE_MIN_OFFSET, SKIN_OFFSET, bare_feet, bare_forearms, fill_enclosed_skin,
-                                         lower_garment_by_models)
+from smplicit_fit.fitting.fit import _drop_unseen
+from smplicit_fit.fitting.segment import (SHOE_MIN_OFFSET, SKIN_OFFSET, bare_feet, bare_forearms, clothed_share,
+                                         fill_enclosed_skin, lower_garment_by_models)
+from smplicit_fit.garments.generate import GarmentMesh
 from smplicit_fit.fitting.state import FitState
 from smplicit_fit.fitting.target import ScanTarget
 from smplicit_fit.garment_classes import LABELS
@@ -107,3 +109,29 @@ def test_skin_between_two_garment_edges_stays_skin():
     # A band between two pieces of one label (trousers' waist taken for the top) has two edges: no hole.
     band = np.where(np.abs(y - 0.5) < 0.045, LABELS["skin"], LABELS["upper"]).astype(np.uint8)
     assert np.array_equal(fill_enclosed_skin(band, points, parts), band)
+
+
+def test_a_garment_the_scan_shows_under_too_little_of_it_is_not_written():
+    points, y, angle = _cylinder()
+    target = ScanTarget(points, points * 0, np.full(len(points), LABELS["skin"], np.uint8), cKDTree(points))
+    # Trousers fitted round the whole "leg", 1 cm out; the scan shows cloth in bands over 30 % of it.
+    mesh = GarmentMesh("pants", points * np.array([1.07, 1.0, 1.07]), np.zeros((0, 3), np.int64))
+    patches = target.labels.copy()
+    patches[(y * 10) % 1.0 < 0.3] = LABELS["pants"]
+    seen = target.with_labels(patches)
+    shown = np.mean(patches == LABELS["pants"])
+    assert 0.25 < shown < 0.4 and clothed_share(mesh.vertices, seen) == pytest.approx(shown, abs=0.01)
+
+    extracted, notes = {"pants": (mesh, mesh)}, []
+    out = _drop_unseen(extracted, seen, notes, asked=())
+    assert extracted == {} and np.all(out.labels == LABELS["skin"])
+    assert len(notes) == 1 and "pants: not written" in notes[0] and f"{shown:.0%}" in notes[0]
+
+    # Named by the user: kept. Shown over 80 % of it: kept, labels unchanged.
+    kept = {"pants": (mesh, mesh)}
+    _drop_unseen(kept, seen, [], asked=("pants",))
+    assert "pants" in kept
+    covered = patches.copy()
+    covered[(y * 10) % 1.0 < 0.8] = LABELS["pants"]
+    kept = {"pants": (mesh, mesh)}
+    assert np.array_equal(_drop_unseen(kept, target.with_labels(covered), [], asked=()).labels, covered) and "pants" in kept

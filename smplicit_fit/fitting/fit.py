@@ -49,6 +49,7 @@ class FitContext:
     support: np.ndarray | None = None  # (V,) bool: scan vertices on a pedestal or floor, left out of the fit
     start_errors: dict = field(default_factory=dict)
     segment_notes: list = field(default_factory=list)  # the latest segmentation's notes (also in `notes`)
+    asked: tuple = ()  # garment classes the user named
 
 
 def read_joints(path: str) -> dict:
@@ -138,7 +139,7 @@ def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=No
         joint_info = joint_targets(body, canonical)
     state = FitState.start(body)
     context = FitContext(recipe, seed, BodyTerms(body, target, joint_info, shape_mean=body.default_shape()[0]), notes=notes,
-                         support=support)
+                         support=support, asked=tuple(garments or ()))
 
     labelled = target.labels is not None
     if not labelled:
@@ -288,6 +289,23 @@ def _tuck_under(body, extracted, models, body_posed, target, shape, pose, transl
                      f"(up to {1000 * distance.max():.0f} mm)")
 
 
+def _drop_unseen(extracted, target, notes, asked):
+    """The target with the points of every self-found garment that the scan does not show under most of its
+    fitted surface (`segment.clothed_share`) labelled skin; those garments removed from `extracted`. A class
+    the user asked for is kept."""
+    labels = target.labels
+    for cls in [c for c in extracted if c not in asked]:
+        share = segment.clothed_share(extracted[cls][1].vertices, target)
+        if share >= segment.MIN_CLOTHED_SHARE:
+            continue
+        del extracted[cls]
+        points = labels == LABELS[cls]
+        labels = np.where(points, LABELS["skin"], labels).astype(np.uint8)
+        notes.append(f"{cls}: not written: the scan shows clothing under only {share:.0%} of the fitted {cls} "
+                     f"(at least {segment.MIN_CLOTHED_SHARE:.0%} needed); its {int(points.sum())} points labelled skin")
+    return target.with_labels(labels)
+
+
 def _assemble(body, state, target, scan, context, recipe, seed, started) -> Outfit:
     to_scan = np.asarray(scan.to_source, np.float64)
 
@@ -312,6 +330,8 @@ def _assemble(body, state, target, scan, context, recipe, seed, started) -> Outf
             context.notes.append(f"{cls}: the fitted code gives no surface; not written")
             continue
         extracted[cls] = (canonical, pose_mesh(model, body, canonical, shape, pose, state.translation))
+    if scan.labels is None:
+        target = _drop_unseen(extracted, target, context.notes, context.asked)
     # Only with labels that came with the scan: where the fit segmented it, patches of wrong labels would
     # tuck a top into trousers patch by patch (a segmented statue came out with a ragged waist).
     if scan.labels is not None and len(extracted) > 1:

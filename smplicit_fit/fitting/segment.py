@@ -6,7 +6,8 @@ Where the scan has colours, points coloured like the confidently bare points are
 Feet are shoes only where the scan lies clearly outside them as a whole (`bare_feet`). Whether the lower
 garment is pants or a skirt, the two garment models decide (`lower_garment_by_models`); after the garment
 fit, the models refine the labels (`relabel_by_models`), except on a forearm that showed no sleeve before,
-and a patch of skin that one garment encloses becomes that garment (`fill_enclosed_skin`).
+and a patch of skin that one garment encloses becomes that garment (`fill_enclosed_skin`). A fitted garment
+that the labels show under less than half of its surface is not kept (`clothed_share`).
 """
 import numpy as np
 import torch
@@ -37,6 +38,12 @@ SLEEVE_MIN_SHARE = 0.4
 # trousers whose waist was taken for the top) has two rings (unlabelled bench scans 0-6: both such midriffs
 # two, every tight-garment patch of 100 points or more one).
 ENCLOSED_SHARE = 0.9
+# A garment found by segmenting the scan is kept only if the scan shows clothing (any garment's label) under at
+# least this share of its fitted surface. The models complete what they are given: a few patches of skin
+# taken for cloth on a bare leg become whole trousers. Unlabelled fits of bench scans 0-7: 0.65-0.98 for
+# every garment they wear; trousers fitted to 265 such points on a bare-legged statue: 0.31.
+MIN_CLOTHED_SHARE = 0.5
+CLOTHED_REACH = 0.03  # metres: a garment vertex farther than this from every scan point is not seen
 BODY_ENDS = ("head", "hand_l", "hand_r", "foot_l", "foot_r")
 PART_CLASS = {
     "torso": "upper", "neck": "upper", "upperarm_l": "upper", "upperarm_r": "upper", "lowerarm_l": "upper",
@@ -222,6 +229,13 @@ def lower_garment_by_models(body, state, target, labels, rng, iterations=40, lim
     out = labels.copy()
     out[lower] = LABELS[min(errors, key=errors.get)]
     return out, errors
+
+
+def clothed_share(vertices: np.ndarray, target) -> float:
+    """Share of a posed garment's vertices whose nearest scan point lies within CLOTHED_REACH and is labelled
+    as a garment: where the scan shows the garment, or one worn over it."""
+    distance, nearest = target.tree.query(vertices, workers=-1)
+    return float(np.mean((distance < CLOTHED_REACH) & (target.labels[nearest] != LABELS["skin"])))
 
 
 def model_threshold(models):
