@@ -7,7 +7,7 @@
    vertical by a random angle, half of them also upside down; success = body error <= 40 mm (target >= 95%).
 3. Automatic segmentation of unlabelled scans: share of vertices labelled as in the ground truth (>= 85%).
 
-Run: python bench/bench_fit.py [--scans 6] [--robust 20] [--segment 4] [--seed 0] [--data SCANS]
+Run: python bench/bench_fit.py [--scans 6] [--robust 20] [--segment 8] [--seed 0] [--data SCANS]
 A part given a count of 0 is not run; its rows are kept from the previous bench/results/fit.json.
 """
 import argparse
@@ -59,7 +59,7 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--scans", type=int, default=6)
     parser.add_argument("--robust", type=int, default=20)
-    parser.add_argument("--segment", type=int, default=4)
+    parser.add_argument("--segment", type=int, default=8)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--data", help="a folder of wardrobe scans to use (e.g. a `smplicit-fit bench` run's scans/) instead of making them")
     args = parser.parse_args()

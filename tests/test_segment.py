@@ -7,8 +7,8 @@ from scipy.spatial import cKDTree
 
 from smplicit_fit.body import PART_INDEX
 from smplicit_fit.fitting.fit import _drop_unseen
-from smplicit_fit.fitting.segment import (SHOE_MIN_OFFSET, SKIN_OFFSET, bare_feet, bare_forearms, clothed_share,
-                                         fill_enclosed_skin, lower_garment_by_models)
+from smplicit_fit.fitting.segment import (SHOE_MIN_OFFSET, SKIN_OFFSET, bare_feet, bare_forearms, body_offsets,
+                                         clothed_share, fill_enclosed_skin, long_hair_by_models, lower_garment_by_models)
 from smplicit_fit.garments.generate import GarmentMesh
 from smplicit_fit.fitting.state import FitState
 from smplicit_fit.fitting.target import ScanTarget
@@ -19,8 +19,9 @@ OPTIONS = dict(views=16, ray_spacing=0.008, poisson_depth=7, target_vertices=120
                hair_probability=0.0, two_layers_probability=0.0)
 
 
-def _scan(anny_body, seed, skirt):
-    made = scans.make_scan(anny_body, np.random.default_rng(seed), scans.ScanOptions(skirt_probability=float(skirt), **OPTIONS))
+def _scan(anny_body, seed, skirt, **options):
+    made = scans.make_scan(anny_body, np.random.default_rng(seed),
+                           scans.ScanOptions(skirt_probability=float(skirt), **{**OPTIONS, **options}))
     normals = trimesh.Trimesh(made.vertices, made.faces, process=False).vertex_normals
     return made, ScanTarget(made.vertices, np.asarray(normals), made.labels, cKDTree(made.vertices))
 
@@ -39,6 +40,24 @@ def test_the_lower_garment_is_the_class_whose_model_explains_it(anny_body, seed,
     assert errors[truth] < errors[wrong]
     assert np.all(decided[target.labels == LABELS[truth]] == LABELS[truth])
     assert np.all(decided[target.labels == LABELS["upper"]] == LABELS["upper"])
+
+
+def test_long_hair_over_the_back_taken_for_the_top_is_given_back_to_the_hair(anny_body):
+    made, target = _scan(anny_body, 4, False, hair_probability=1.0)  # a jacket, trousers and long hair
+    state = FitState.start(anny_body, made.body_shape, made.body_pose)
+    _, parts = body_offsets(anny_body, state, target.points)
+    over = (target.labels == LABELS["hair"]) & np.isin(parts, [PART_INDEX["torso"], PART_INDEX["neck"]])
+    assert over.sum() > 200
+    labels = target.labels.copy()
+    labels[over] = LABELS["upper"]  # what segmenting by body part makes of it
+    out, count = long_hair_by_models(anny_body, state, target, labels, np.random.default_rng(0))
+    assert count == np.sum(out != labels)
+    assert np.mean(out[over] == LABELS["hair"]) > 0.7
+    assert np.sum(out[target.labels == LABELS["upper"]] == LABELS["hair"]) < 0.01 * np.sum(target.labels == LABELS["upper"])
+    # No hair on the head: nothing to hang down the back.
+    bald = np.where(labels == LABELS["hair"], LABELS["skin"], labels).astype(np.uint8)
+    unchanged, none = long_hair_by_models(anny_body, state, target, bald, np.random.default_rng(0))
+    assert none == 0 and np.array_equal(unchanged, bald)
 
 
 def _feet_labels(offset):
@@ -97,6 +116,23 @@ def test_skin_enclosed_by_one_garment_is_that_garment():
     parts_with_hand = parts.copy()
     parts_with_hand[hole & (y > 0.53)] = PART_INDEX["hand_l"]
     assert np.array_equal(fill_enclosed_skin(labels, points, parts_with_hand), labels)
+
+
+def test_skin_under_a_hem_goes_to_the_garment_of_its_body_part():
+    points, y, angle = _cylinder()
+    parts = np.where(y < 0.5, PART_INDEX["upperleg_l"], PART_INDEX["torso"])
+    labels = np.where(y < 0.5, LABELS["pants"], LABELS["upper"]).astype(np.uint8)
+    thigh = (np.abs(y - 0.46) < 0.06) & (np.abs(angle - 1.0) < 0.5)  # tight trousers taken for skin, under the top's hem
+    labels[thigh] = LABELS["skin"]
+    out = fill_enclosed_skin(labels, points, parts)
+    assert np.all(out[thigh] == LABELS["pants"]) and np.array_equal(out[~thigh], labels[~thigh])
+
+    # Where the body part's garment is under half of the edge, the patch stays skin.
+    high = (np.abs(y - 0.53) < 0.06) & (np.abs(angle - 1.0) < 0.5)
+    mostly_top = np.where(y < 0.5, LABELS["pants"], LABELS["upper"]).astype(np.uint8)
+    mostly_top[high] = LABELS["skin"]
+    leg = np.where(y < 0.56, PART_INDEX["upperleg_l"], PART_INDEX["torso"])
+    assert np.array_equal(fill_enclosed_skin(mostly_top, points, leg), mostly_top)
 
 
 def test_skin_between_two_garment_edges_stays_skin():

@@ -163,6 +163,8 @@ def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=No
             if not labelled and not segmented:
                 target = _segment(body, state, target, context, models, garments)
                 segmented = True
+            if not labelled:
+                target = _long_hair(body, state, target, context, models)
             _choose_garments(body, state, target, context, garments, models)
             if not context.models:
                 context.notes.append("no garment found to fit: body only")
@@ -237,6 +239,17 @@ def _segment(body, state, target, context, models=None, garments=None):
     target = target.with_labels(labels)
     context.body_terms = BodyTerms(body, target, context.body_terms.joints, context.body_terms.shape_mean)
     return target
+
+
+def _long_hair(body, state, target, context, models):
+    """The segmented target with long hair over the back given to the hair, once, just before the garment fit
+    (earlier, the changed labels would move the body fitted under the clothes and everything after it)."""
+    labels, count = segment.long_hair_by_models(body, state, target, target.labels, np.random.default_rng([context.seed, 12]),
+                                                models=models)
+    if not count:
+        return target
+    context.notes.append(f"long hair: {count} points over the back lie outside the top's surface and are taken as hair")
+    return target.with_labels(labels)
 
 
 def _choose_garments(body, state, target, context, garments, models):

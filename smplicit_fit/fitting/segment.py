@@ -7,7 +7,9 @@ Feet are shoes only where the scan lies clearly outside them as a whole (`bare_f
 garment is pants or a skirt, the two garment models decide (`lower_garment_by_models`); after the garment
 fit, the models refine the labels (`relabel_by_models`), except on a forearm that showed no sleeve before,
 and a patch of skin that one garment encloses becomes that garment (`fill_enclosed_skin`). A fitted garment
-that the labels show under less than half of its surface is not kept (`clothed_share`).
+that the labels show under less than half of its surface is not kept (`clothed_share`). Long hair over the
+back, which the body parts give to the top, goes to the hair where it lies outside the top's surface
+(`long_hair_by_models`).
 """
 import numpy as np
 import torch
@@ -15,7 +17,7 @@ import trimesh
 from scipy.spatial import cKDTree
 
 from ..body import JOINT_INDEX, PART_INDEX, PART_NAMES
-from ..garment_classes import LABELS
+from ..garment_classes import IGNORE_LABEL, LABELS
 from ..garments.model import load_garment_model
 from ..garments.precision import network_precision
 from ..garments.reconstruct import fit_code
@@ -38,12 +40,24 @@ SLEEVE_MIN_SHARE = 0.4
 # trousers whose waist was taken for the top) has two rings (unlabelled bench scans 0-6: both such midriffs
 # two, every tight-garment patch of 100 points or more one).
 ENCLOSED_SHARE = 0.9
+# Or half of them, if that garment is the one of the body part under the patch: tight trousers on the thighs
+# taken for skin are bordered by the trousers below and the top's hem above (saved fits of bench scans 0 and
+# 2-6: scan_000 78.1 -> 83.8 %, scan_006 75.9 -> 78.9 %, the other four unchanged).
+ENCLOSED_PART_SHARE = 0.5
 # A garment found by segmenting the scan is kept only if the scan shows clothing (any garment's label) under at
 # least this share of its fitted surface. The models complete what they are given: a few patches of skin
 # taken for cloth on a bare leg become whole trousers. Unlabelled fits of bench scans 0-7: 0.65-0.98 for
 # every garment they wear; trousers fitted to 265 such points on a bare-legged statue: 0.31.
 MIN_CLOTHED_SHARE = 0.5
 CLOTHED_REACH = 0.03  # metres: a garment vertex farther than this from every scan point is not seen
+# Long hair over the back is labelled as the top by body part. Fitted without the back behind and below the
+# neck (to LONG_HAIR_DROP under the neck joint), the top's model puts its back where the rest of the top and
+# its prior place it; scan points there more than LONG_HAIR_MARGIN outside that surface are hair. Chosen
+# offline on saved fits of bench scans 0 and 2-6 (the back's points right 32-91 % -> 38-86 %); whole
+# unlabelled fits, median of scans 0-7 84.1 -> 86.5 %, held-out scans 8-11: the one with long hair
+# 80.3 -> 82.3 %, the three without unchanged.
+LONG_HAIR_DROP = 0.30
+LONG_HAIR_MARGIN = 0.006
 BODY_ENDS = ("head", "hand_l", "hand_r", "foot_l", "foot_r")
 PART_CLASS = {
     "torso": "upper", "neck": "upper", "upperarm_l": "upper", "upperarm_r": "upper", "lowerarm_l": "upper",
@@ -148,7 +162,8 @@ def relabel_by_models(body, state, target, labels, models, margin=0.006):
 
 
 def fill_enclosed_skin(labels, points, parts, neighbours=8, reach=0.02):
-    """Labels with every patch of skin that one garment encloses given to that garment (ENCLOSED_SHARE).
+    """Labels with every patch of skin that one garment encloses given to that garment (ENCLOSED_SHARE), or
+    that garments enclose, half of them the garment of its body part, given to that one (ENCLOSED_PART_SHARE).
 
     Where a tight top or tight trousers lie on a body fitted a little too large, their points fall inside
     the body and look like skin, in patches the garment surrounds. Bare skin always reaches a body end
@@ -160,12 +175,19 @@ def fill_enclosed_skin(labels, points, parts, neighbours=8, reach=0.02):
     ends = np.unique(patch[skin & np.isin(parts, [PART_INDEX[name] for name in BODY_ENDS])])
     rim = skin[rows] & ~skin[cols]
     rim_patch, rim_point = patch[rows[rim]], cols[rim]
+    part_class = np.array([LABELS[PART_CLASS[name]] for name in PART_NAMES], dtype=np.uint8)[parts]
     out = labels.copy()
     for index in np.setdiff1d(np.unique(rim_patch), ends):
         edge = rim_point[rim_patch == index]
+        if _ring_count(points[np.unique(edge)]) != 1:
+            continue
+        inside = patch == index
         values, counts = np.unique(labels[edge], return_counts=True)
-        if counts.max() >= ENCLOSED_SHARE * counts.sum() and _ring_count(points[np.unique(edge)]) == 1:
-            out[patch == index] = values[counts.argmax()]
+        own = np.bincount(part_class[inside]).argmax()  # the garment of the body part under the patch
+        if counts.max() >= ENCLOSED_SHARE * counts.sum():
+            out[inside] = values[counts.argmax()]
+        elif np.sum(counts[values == own]) >= ENCLOSED_PART_SHARE * counts.sum():
+            out[inside] = own
     return out
 
 
@@ -229,6 +251,38 @@ def lower_garment_by_models(body, state, target, labels, rng, iterations=40, lim
     out = labels.copy()
     out[lower] = LABELS[min(errors, key=errors.get)]
     return out, errors
+
+
+def long_hair_by_models(body, state, target, labels, rng, iterations=60, limit=3000, models=None):
+    """Labels with the points of the upper back that lie outside the top's surface given to the hair, and how
+    many. Only where the head has hair (at least 200 points) and the back is labelled as the top."""
+    if np.sum(labels == LABELS["hair"]) < 200:
+        return labels, 0
+    with torch.no_grad():
+        shape, pose = state.shape(), state.pose()
+        canonical = body.unpose_points(torch.as_tensor(target.points, dtype=body.dtype)[None], shape, pose,
+                                       state.translation, kind="t_pose")[0].numpy()
+        neck = body.canonical_output(shape, "t_pose").joints[0, JOINT_INDEX["neck"]].numpy()
+    _, parts = body_offsets(body, state, target.points)
+    back = ((labels == LABELS["upper"]) & np.isin(parts, [PART_INDEX["torso"], PART_INDEX["neck"]])
+            & (canonical[:, 2] < neck[2] - 0.02) & (canonical[:, 1] > neck[1] - LONG_HAIR_DROP))
+    if not back.any():
+        return labels, 0
+    model = (models or {}).get("upper") or load_garment_model("upper")
+    without = np.where(back, IGNORE_LABEL, labels).astype(np.uint8)
+    samples = GarmentSamples(target.with_labels(without), "upper", rng, 1.0, limit=limit)
+    points, distances = samples.canonical_targets(body, shape, pose, state.translation, model.pose_kind)
+    z = fit_code(model, body, shape.float(), points, distances, iterations=iterations, points_per_step=2048,
+                 seed=int(rng.integers(1 << 31)))
+    with torch.no_grad():
+        unposed = body.unpose_points(torch.as_tensor(target.points[back], dtype=body.dtype)[None], shape, pose,
+                                     state.translation, kind=model.pose_kind).float()
+        with network_precision():
+            values = model.garment_udf(unposed, body, shape.float(), torch.as_tensor(z, dtype=torch.float32)[None])[0]
+    hair = np.nonzero(back)[0][values.float().numpy() > model.threshold + LONG_HAIR_MARGIN]
+    out = labels.copy()
+    out[hair] = LABELS["hair"]
+    return out, len(hair)
 
 
 def clothed_share(vertices: np.ndarray, target) -> float:
