@@ -96,7 +96,8 @@ def main():
                          "error ≤ 40 mm (target ≥ 95%).")
         if "segmentation_accuracy_median" in s:
             lines.append(f"Automatic segmentation: {100 * s['segmentation_accuracy_median']:.0f}% of vertices labelled as in the "
-                         "truth (median; target ≥ 85%).")
+                         f"truth (median of {len(fit['segment'])} unlabelled scans, worst "
+                         f"{100 * min(r['accuracy'] for r in fit['segment']):.0f}%; target ≥ 85%).")
         lines += ["", f"Measured on {describe(fit['machine'])}."]
         for part, other in fit.get("part_machines", {}).items():
             lines.append(f"The {part} part was carried over from an earlier run on {describe(other)}.")
