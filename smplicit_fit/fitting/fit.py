@@ -163,7 +163,7 @@ def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=No
             if not labelled and not segmented:
                 target = _segment(body, state, target, context, models, garments)
                 segmented = True
-            if not labelled:
+            if not labelled and (not garments or "hair" in garments):
                 target = _long_hair(body, state, target, context, models)
             _choose_garments(body, state, target, context, garments, models)
             if not context.models:

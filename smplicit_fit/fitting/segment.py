@@ -54,8 +54,8 @@ CLOTHED_REACH = 0.03  # metres: a garment vertex farther than this from every sc
 # neck (to LONG_HAIR_DROP under the neck joint), the top's model puts its back where the rest of the top and
 # its prior place it; scan points there more than LONG_HAIR_MARGIN outside that surface are hair. Chosen
 # offline on saved fits of bench scans 0 and 2-6 (the back's points right 32-91 % -> 38-86 %); whole
-# unlabelled fits, median of scans 0-7 84.1 -> 86.5 %, held-out scans 8-11: the one with long hair
-# 80.3 -> 82.3 %, the three without unchanged.
+# unlabelled fits with this rule alone: median of scans 0-7 84.1 -> 86.5 %, held-out scans 8-11: the one
+# with long hair 80.3 -> 82.3 %, the three without unchanged.
 LONG_HAIR_DROP = 0.30
 LONG_HAIR_MARGIN = 0.006
 BODY_ENDS = ("head", "hand_l", "hand_r", "foot_l", "foot_r")
@@ -78,10 +78,15 @@ def body_offsets(body, state, points: np.ndarray):
     return offset, body.part_labels[nearest]
 
 
+def garment_of_part(parts: np.ndarray) -> np.ndarray:
+    """The label (N,) of the garment class that covers each body part index (PART_CLASS)."""
+    return np.array([LABELS[PART_CLASS[name]] for name in PART_NAMES], dtype=np.uint8)[parts]
+
+
 def segment_scan(body, state, target, colors=None):
     """Labels (N,) for the target's points and notes on what was decided."""
     offset, parts = body_offsets(body, state, target.points)
-    part_class = np.array([LABELS[PART_CLASS[name]] for name in PART_NAMES], dtype=np.uint8)[parts]
+    part_class = garment_of_part(parts)
     labels = np.where(offset < SKIN_OFFSET, LABELS["skin"], part_class).astype(np.uint8)
     labels, notes = bare_feet(labels, part_class == LABELS["shoes"], offset)
     if colors is not None:
@@ -175,7 +180,7 @@ def fill_enclosed_skin(labels, points, parts, neighbours=8, reach=0.02):
     ends = np.unique(patch[skin & np.isin(parts, [PART_INDEX[name] for name in BODY_ENDS])])
     rim = skin[rows] & ~skin[cols]
     rim_patch, rim_point = patch[rows[rim]], cols[rim]
-    part_class = np.array([LABELS[PART_CLASS[name]] for name in PART_NAMES], dtype=np.uint8)[parts]
+    part_class = garment_of_part(parts)
     out = labels.copy()
     for index in np.setdiff1d(np.unique(rim_patch), ends):
         edge = rim_point[rim_patch == index]
