@@ -46,7 +46,7 @@ ENCLOSED_SHARE = 0.9
 ENCLOSED_PART_SHARE = 0.5
 # A garment found by segmenting the scan is kept only if the scan shows clothing (any garment's label) under at
 # least this share of its fitted surface. The models complete what they are given: a few patches of skin
-# taken for cloth on a bare leg become whole trousers. Unlabelled fits of bench scans 0-7: 0.65-0.98 for
+# taken for cloth on a bare leg become whole trousers. Unlabelled fits of bench scans 0-7: 0.65-1.00 for
 # every garment they wear; trousers fitted to 265 such points on a bare-legged statue: 0.31.
 MIN_CLOTHED_SHARE = 0.5
 CLOTHED_REACH = 0.03  # metres: a garment vertex farther than this from every scan point is not seen
