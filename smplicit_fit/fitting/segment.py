@@ -184,15 +184,17 @@ def fill_enclosed_skin(labels, points, parts, neighbours=8, reach=0.02):
     out = labels.copy()
     for index in np.setdiff1d(np.unique(rim_patch), ends):
         edge = rim_point[rim_patch == index]
-        if _ring_count(points[np.unique(edge)]) != 1:
-            continue
         inside = patch == index
         values, counts = np.unique(labels[edge], return_counts=True)
         own = np.bincount(part_class[inside]).argmax()  # the garment of the body part under the patch
         if counts.max() >= ENCLOSED_SHARE * counts.sum():
-            out[inside] = values[counts.argmax()]
+            garment = values[counts.argmax()]
         elif np.sum(counts[values == own]) >= ENCLOSED_PART_SHARE * counts.sum():
-            out[inside] = own
+            garment = own
+        else:
+            continue
+        if _ring_count(points[np.unique(edge)]) == 1:
+            out[inside] = garment
     return out
 
 
@@ -263,28 +265,28 @@ def long_hair_by_models(body, state, target, labels, rng, iterations=60, limit=3
     many. Only where the head has hair (at least 200 points) and the back is labelled as the top."""
     if np.sum(labels == LABELS["hair"]) < 200:
         return labels, 0
+    model = (models or {}).get("upper") or load_garment_model("upper")
+    _, parts = body_offsets(body, state, target.points)
+    trunk = np.nonzero((labels == LABELS["upper"]) & np.isin(parts, [PART_INDEX["torso"], PART_INDEX["neck"]]))[0]
     with torch.no_grad():
         shape, pose = state.shape(), state.pose()
-        canonical = body.unpose_points(torch.as_tensor(target.points, dtype=body.dtype)[None], shape, pose,
-                                       state.translation, kind="t_pose")[0].numpy()
-        neck = body.canonical_output(shape, "t_pose").joints[0, JOINT_INDEX["neck"]].numpy()
-    _, parts = body_offsets(body, state, target.points)
-    back = ((labels == LABELS["upper"]) & np.isin(parts, [PART_INDEX["torso"], PART_INDEX["neck"]])
-            & (canonical[:, 2] < neck[2] - 0.02) & (canonical[:, 1] > neck[1] - LONG_HAIR_DROP))
-    if not back.any():
+        # The top's canonical pose (the T-pose), where "behind and below the neck" is measured too.
+        unposed = body.unpose_points(torch.as_tensor(target.points[trunk], dtype=body.dtype)[None], shape, pose,
+                                     state.translation, kind=model.pose_kind)[0]
+        neck = body.canonical_output(shape, model.pose_kind).joints[0, JOINT_INDEX["neck"]].numpy()
+    behind = (unposed[:, 2].numpy() < neck[2] - 0.02) & (unposed[:, 1].numpy() > neck[1] - LONG_HAIR_DROP)
+    back, unposed = trunk[behind], unposed[torch.as_tensor(behind)].float()
+    if not len(back):
         return labels, 0
-    model = (models or {}).get("upper") or load_garment_model("upper")
-    without = np.where(back, IGNORE_LABEL, labels).astype(np.uint8)
+    without = labels.copy()
+    without[back] = IGNORE_LABEL
     samples = GarmentSamples(target.with_labels(without), "upper", rng, 1.0, limit=limit)
     points, distances = samples.canonical_targets(body, shape, pose, state.translation, model.pose_kind)
     z = fit_code(model, body, shape.float(), points, distances, iterations=iterations, points_per_step=2048,
                  seed=int(rng.integers(1 << 31)))
-    with torch.no_grad():
-        unposed = body.unpose_points(torch.as_tensor(target.points[back], dtype=body.dtype)[None], shape, pose,
-                                     state.translation, kind=model.pose_kind).float()
-        with network_precision():
-            values = model.garment_udf(unposed, body, shape.float(), torch.as_tensor(z, dtype=torch.float32)[None])[0]
-    hair = np.nonzero(back)[0][values.float().numpy() > model.threshold + LONG_HAIR_MARGIN]
+    with torch.no_grad(), network_precision():
+        values = model.garment_udf(unposed[None], body, shape.float(), torch.as_tensor(z, dtype=torch.float32)[None])[0]
+    hair = back[values.float().numpy() > model.threshold + LONG_HAIR_MARGIN]
     out = labels.copy()
     out[hair] = LABELS["hair"]
     return out, len(hair)
