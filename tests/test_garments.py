@@ -7,7 +7,7 @@ from smplicit_fit.garment_classes import CLASSES
 from smplicit_fit.garments import extract
 from smplicit_fit.garments.generate import garment_mesh, mirror_x, pose_mesh
 from smplicit_fit.garments.model import GarmentModel, LatentSpace, load_garment_model, shipped_model_path
-from smplicit_fit.garments.network import GarmentDecoder
+from smplicit_fit.garments.network import CutEncoder, GarmentDecoder
 from smplicit_fit.wardrobe.mesh_ops import euler_characteristic, shell_genus
 
 # Genus of the thin closed shell marching cubes makes around each type: its boundary loops - 1.
@@ -149,6 +149,20 @@ def test_extraction_honours_resolutions_between_powers_of_two(resolution):
     assert euler_characteristic(mesh.vertices, mesh.faces) == 4
 
 
+def test_normalised_cut_encoder_spreads_codes_that_differ_in_a_few_pixels():
+    """Occlusion maps differing in a few hundred pixels (as shoes' do) give codes 1e-4 apart from a plain
+    encoder, below the training noise on z; the normalised encoder spreads them as far as the other classes'
+    codes spread by themselves."""
+    torch.manual_seed(0)
+    maps = torch.zeros(16, 1, 128, 128)
+    for g in range(16):
+        maps[g, 0, 100 : 100 + g, 40:60] = 1.0  # an ankle band of growing height
+    plain = CutEncoder(2)(maps)
+    normalised = CutEncoder(2, normalise=True)(maps)
+    assert plain.std(0).max() < 0.01
+    assert torch.allclose(normalised.std(0, unbiased=False), torch.full((2,), 0.2), atol=0.01)
+
+
 def test_latent_space_statistics():
     rng = np.random.default_rng(0)
     codes = rng.normal(size=(200, 4)) * np.array([3.0, 1.0, 0.5, 0.1])
@@ -191,8 +205,40 @@ def test_shipped_weights_load_and_prototypes_have_their_topology(anny_body, cls)
     assert posed.vertices.shape == mesh.vertices.shape
 
 
+@pytest.mark.parametrize("cls", CLASSES)
+def test_shipped_cut_codes_vary_across_training_garments(cls):
+    """z_cut must carry the garments' cut: a collapsed encoder leaves every code the same."""
+    model = load_garment_model(cls)
+    spread = np.sqrt(np.diag(model.latent.covariance))[: model.cut_dim]
+    assert spread.min() > 0.02, f"{cls}: z_cut spread {np.round(spread, 4)}"
+
+
 @pytest.mark.xfail(strict=True, reason="the shipped upper model does not open the jacket front")
 def test_jacket_prototype_has_its_front_opening(anny_body):
     model = load_garment_model("upper")
     mesh = garment_mesh(model, anny_body, anny_body.default_shape(), torch.as_tensor(model.latent.prototypes["jacket"]), resolution=128)
     assert shell_genus(mesh.vertices, mesh.faces) == SHELL_GENUS["upper"]["jacket"]
+
+
+def test_training_resumes_to_the_same_model_and_standardises_the_cut_codes(tmp_path):
+    """Stopped at a checkpoint and run again, training ends where an unbroken run ends, to the bit; with
+    cut_norm the training codes' z_cut keeps the spread the encoder is made to give."""
+    from smplicit_fit.garments.training import DataConfig, TrainConfig, TrainingRecipe, train
+    from smplicit_fit.wardrobe import dataset
+
+    data = str(tmp_path / "data")
+    dataset.generate_garments(data, 6, ["shoes"], seed=3, jobs=1, garments_per_body=3, n_points=3000)
+
+    def recipe(iterations):
+        return TrainingRecipe(cls="shoes", data=DataConfig(garments=6, seed=3, per_body=3, points=3000),
+                              train=TrainConfig(iterations=iterations, batch_garments=3, points_per_garment=512,
+                                                bf16=False, cut_norm=True, checkpoint_every=2, threads=1))
+
+    whole = train(recipe(4), data, str(tmp_path / "whole"), seed=0)
+    train(recipe(2), data, str(tmp_path / "broken"), seed=0)
+    resumed = train(recipe(4), data, str(tmp_path / "broken"), seed=0)
+    for name, tensor in whole.decoder.state_dict().items():
+        assert torch.equal(tensor, resumed.decoder.state_dict()[name]), name
+    assert resumed.config["iterations"] == 4 and resumed.config["recipe"]["train"]["cut_norm"]
+    spread = np.sqrt(np.diag(whole.latent.covariance))[: whole.cut_dim] * np.sqrt(5 / 6)  # population spread
+    assert np.allclose(spread, 0.2, atol=0.01), spread

@@ -86,10 +86,13 @@ class GarmentDecoder(nn.Module):
         return weight[:, :n_style], weight[:, n_style : n_style + n_point], weight[:, n_style + n_point :]
 
 
+NORMALISED_CUT_SPREAD = 0.2  # z_cut standard deviation of the trained upper, pants and skirt models: 0.15-0.37
+
+
 class CutEncoder(nn.Module):
     """f: UV occlusion map (B, 1, 128, 128) -> z_cut (B, C); used in training only (paper Sec. 3.2)."""
 
-    def __init__(self, cut_dim: int, size: int = 128):
+    def __init__(self, cut_dim: int, size: int = 128, normalise: bool = False):
         super().__init__()
         channels = [1, 16, 32, 64, 64, 64]
         layers = []
@@ -97,6 +100,13 @@ class CutEncoder(nn.Module):
             layers += [nn.Conv2d(a, b, 3, stride=2, padding=1), nn.ReLU()]
         self.conv = nn.Sequential(*layers)
         self.head = nn.Linear(64 * (size // 32) ** 2, cut_dim)
+        # A class whose garments differ in a few hundred pixels (shoes: the ankle) starts with codes that
+        # differ by 1e-4, drowned by the training noise on z, and the decoder learns to ignore them.
+        # Standardised over the images given together (eps far below that 1e-8 variance), they keep the
+        # spread the other classes' codes reach by themselves, which the z optimisers' step sizes are
+        # made for. The trainer gives it every training image at once. Training-only, as the encoder is.
+        self.norm = nn.BatchNorm1d(cut_dim, eps=1e-12, affine=False, track_running_stats=False) if normalise else None
 
     def forward(self, image):
-        return self.head(self.conv(image).flatten(1))
+        z_cut = self.head(self.conv(image).flatten(1))
+        return z_cut if self.norm is None else NORMALISED_CUT_SPREAD * self.norm(z_cut)

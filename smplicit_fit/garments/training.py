@@ -42,6 +42,7 @@ class TrainConfig:
     latent_noise: float = 0.01
     latent_weight: float = 1e-4
     code_lr: float = 1e-2  # auto-decoded style codes move only when their garment is drawn: a larger step
+    cut_norm: bool = False  # z_cut standardised over the training set (network.CutEncoder)
     bf16: bool = True  # bfloat16 autocast where the CPU supports it (AMX); the first layer stays float32
     checkpoint_every: int = 250
     threads: int = 2
@@ -90,7 +91,10 @@ class Trainer:
         for group in self.optimizer.param_groups:
             group["lr"] = group["base_lr"] * scale
         with torch.autocast(self.device, dtype=torch.bfloat16, enabled=cfg.bf16):
-            z_cut = self.encoder(self.data.occlusion[batch_t]).float()
+            if cfg.cut_norm:  # standardised over the whole training set, the same codes as codes() gives
+                z_cut = self.encoder(self.data.occlusion).float()[batch_t]
+            else:
+                z_cut = self.encoder(self.data.occlusion[batch_t]).float()
             z_style = self.styles[batch_t]
             z = torch.cat([z_cut, z_style], 1)
             noisy = z + cfg.latent_noise * torch.randn_like(z)
@@ -165,7 +169,7 @@ def build_trainer(recipe: TrainingRecipe, data_dir: str, seed: int, device: str 
     lo, hi = box_margins(data, clusters.numpy())
     model = GarmentModel(recipe.cls, indices, lo, hi, body_model=body.name)
     cut_dim, style_dim = LATENT_DIMS[recipe.cls]
-    encoder = CutEncoder(cut_dim)
+    encoder = CutEncoder(cut_dim, normalise=cfg.cut_norm)
     model.to(device)
     encoder.to(device)
     for name in ("points", "distances", "occlusion"):
