@@ -226,11 +226,11 @@ def test_training_resumes_to_the_same_model_and_standardises_the_cut_codes(tmp_p
     from smplicit_fit.garments.training import DataConfig, TrainConfig, TrainingRecipe, train
     from smplicit_fit.wardrobe import dataset
 
-    data = str(tmp_path / "data")
-    dataset.generate_garments(data, 6, ["shoes"], seed=3, jobs=1, garments_per_body=3, n_points=3000)
+    data, garments = str(tmp_path / "data"), 6
+    dataset.generate_garments(data, garments, ["shoes"], seed=3, jobs=1, garments_per_body=3, n_points=3000)
 
     def recipe(iterations):
-        return TrainingRecipe(cls="shoes", data=DataConfig(garments=6, seed=3, per_body=3, points=3000),
+        return TrainingRecipe(cls="shoes", data=DataConfig(garments=garments, seed=3, per_body=3, points=3000),
                               train=TrainConfig(iterations=iterations, batch_garments=3, points_per_garment=512,
                                                 bf16=False, cut_norm=True, checkpoint_every=2, threads=1))
 
@@ -240,5 +240,5 @@ def test_training_resumes_to_the_same_model_and_standardises_the_cut_codes(tmp_p
     for name, tensor in whole.decoder.state_dict().items():
         assert torch.equal(tensor, resumed.decoder.state_dict()[name]), name
     assert resumed.config["iterations"] == 4 and resumed.config["recipe"]["train"]["cut_norm"]
-    spread = np.sqrt(np.diag(whole.latent.covariance))[: whole.cut_dim] * np.sqrt(5 / 6)  # population spread
+    spread = np.sqrt(np.diag(whole.latent.covariance) * (garments - 1) / garments)[: whole.cut_dim]  # population spread
     assert np.allclose(spread, 0.2, atol=0.01), spread
