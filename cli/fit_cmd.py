@@ -5,6 +5,7 @@ from smplicit_fit.errors import InputError
 from smplicit_fit.fitting.fit import fit_scan
 from smplicit_fit.fitting.recipe import load_recipe
 from smplicit_fit.garment_classes import CLASSES
+from smplicit_fit.garments.model import read_garment_models
 from smplicit_fit.scans import read_scan
 
 from .output import check_output_folder, staged_output
@@ -21,6 +22,8 @@ def add_arguments(parser):
     parser.add_argument("--up", choices=("+x", "-x", "+y", "-y", "+z", "-z"), help="the scan's up axis (default: detected)")
     parser.add_argument("--units", choices=("m", "cm", "mm"), help="the scan's units (default: detected)")
     parser.add_argument("--body", default="anny", help="body model: anny (default), smpl:FILE or smplx:FILE")
+    parser.add_argument("--models", nargs="+", metavar="PATH", help="garment model files or `smplicit-fit train` folders to use "
+                        "instead of the shipped ones (needed for a body other than Anny)")
     parser.add_argument("--device", default="cpu", choices=("cpu", "cuda"), help="cpu (the only one the fitter uses so far)")
     parser.add_argument("--force", action="store_true", help="replace an existing --out folder")
 
@@ -31,6 +34,7 @@ def run(args):
         # Not yet: the fit is a sequence of small batches that the CPU does well; say so rather than ignore it.
         raise InputError("--device cuda: the scan fitter runs on the CPU only in this version; leave --device out")
     recipe = load_recipe(args.recipe)
+    models = read_garment_models(args.models) if args.models else None
     garments = [g.strip() for g in args.garments.split(",") if g.strip()] if args.garments else None
     progress = Progress(args.quiet)
     scan = read_scan(args.scan, labels=args.labels, up=args.up, units=args.units, seed=args.seed)
@@ -48,7 +52,7 @@ def run(args):
 
     with staged_output(args.out, args.force) as staging:
         outfit = fit_scan(scan=scan, recipe=recipe, garments=garments, joints=args.joints, seed=args.seed,
-                          body_spec=args.body, progress=on_progress)
+                          body_spec=args.body, progress=on_progress, models=models)
         for bar in bars.values():
             bar.close()
         outfit.save(staging, preview_scan=(scan.in_source_frame(scan.points), scan.faces, outfit.labels))

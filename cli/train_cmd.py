@@ -5,6 +5,7 @@ import shutil
 
 import torch
 
+from smplicit_fit.body import load_body_model
 from smplicit_fit.config import load_toml
 from smplicit_fit.errors import InputError
 from smplicit_fit.garment_classes import CLASSES
@@ -19,6 +20,7 @@ def add_arguments(parser):
     parser.add_argument("cls", metavar="CLASS", help=f"garment class: {', '.join(CLASSES)}")
     parser.add_argument("--out", required=True, help="work folder: data/, checkpoint.pt, CLASS.pt, log.jsonl, loss.png")
     parser.add_argument("--config", help="training recipe (default: recipes/train-CLASS.toml)")
+    parser.add_argument("--body", help="body model to train for: anny, smpl:FILE or smplx:FILE (default: the recipe's, anny)")
     parser.add_argument("--data", help="an existing wardrobe garments folder to train on (default: make OUT/data)")
     parser.add_argument("--device", default="cpu", choices=("cpu", "cuda"), help="cpu (default) or cuda when present")
     parser.add_argument("--jobs", type=int, default=2, help="processes for making the data (default 2)")
@@ -30,6 +32,8 @@ def _make_data(recipe, folder, jobs, progress):
     wanted = {"class": recipe.cls, "garments": recipe.data.garments, "seed": recipe.data.seed, "per_body": recipe.data.per_body}
     if recipe.data.boundary_share:  # recorded only when used, so that folders made before it still count
         wanted["boundary_share"] = recipe.data.boundary_share
+    if recipe.body != "anny":
+        wanted["body"] = recipe.body
     stamp = os.path.join(folder, "made-with.json")
     if os.path.isfile(stamp):
         with open(stamp) as handle:
@@ -55,6 +59,7 @@ def run(args):
     recipe = load_toml(args.config or recipe_path(f"train-{args.cls}.toml"), TrainingRecipe)
     if recipe.cls != args.cls:
         raise InputError(f"the recipe trains {recipe.cls!r}, not {args.cls!r}")
+    recipe.body = load_body_model(args.body or recipe.body).name  # a checked spec, its path made absolute
     progress = Progress(args.quiet)
     if args.force and os.path.isdir(args.out):
         shutil.rmtree(args.out)

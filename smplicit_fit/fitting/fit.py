@@ -17,7 +17,7 @@ from ..determinism import deterministic_kernels
 from ..errors import InputError
 from ..garment_classes import CLASSES, IGNORE_LABEL, LABELS
 from ..garments.generate import canonical_displacement, garment_mesh, pose_mesh
-from ..garments.model import load_garment_model
+from ..garments.model import model_for
 from ..garments.precision import network_precision
 from ..garments.reconstruct import best_stored_code
 from ..outfit import GarmentFit, Outfit
@@ -117,7 +117,7 @@ def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=No
 
     garments: classes to fit (default: from the labels, or found by segmenting the scan). progress: a callable
     (stage name, iteration, iterations, loss) for display. models: class -> GarmentModel to use instead of the
-    shipped ones.
+    shipped ones (trained on `body_spec`'s body; `read_garment_models` reads them from files).
     """
     started = time.perf_counter()
     torch.manual_seed(seed)
@@ -127,6 +127,13 @@ def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=No
     check_person(scan)
     notes = list(scan.notes)
     body = load_body_model(body_spec)
+    unknown = [c for c in garments or () if c not in CLASSES]
+    if unknown:
+        raise InputError(f"unknown garment class(es) {', '.join(unknown)}; choose from {', '.join(CLASSES)}")
+    # Every model the fit may use, loaded once and checked before any fitting: a body the garment models
+    # were not trained on is refused here rather than after the body stages.
+    usable = garments or ([c for c in CLASSES if np.any(scan.labels == LABELS[c])] if scan.labels is not None else CLASSES)
+    models = {cls: model_for(cls, body, models) for cls in usable}
     target = ScanTarget.from_scan(scan, recipe.max_points, seed)
     if len(scan.points) > recipe.max_points:
         notes.append(f"{len(scan.points)} points: fitted on {recipe.max_points} of them (seed {seed})")
@@ -255,9 +262,6 @@ def _long_hair(body, state, target, context, models):
 def _choose_garments(body, state, target, context, garments, models):
     recipe = context.recipe
     if garments:
-        unknown = [c for c in garments if c not in CLASSES]
-        if unknown:
-            raise InputError(f"unknown garment class(es) {', '.join(unknown)}; choose from {', '.join(CLASSES)}")
         wanted = list(garments)
     else:
         wanted = [c for c in CLASSES if len(target.class_points(c)) > 0]
@@ -272,9 +276,7 @@ def _choose_garments(body, state, target, context, garments, models):
             continue
         chosen.append(cls)
     for cls in chosen:
-        model = (models or {}).get(cls) or load_garment_model(cls)
-        model.check_body(body)
-        context.models[cls] = model
+        context.models[cls] = model_for(cls, body, models)
     rng = np.random.default_rng([context.seed, 9])
     codes = {}
     context.check_samples = {}

@@ -18,7 +18,7 @@ from scipy.spatial import cKDTree
 
 from ..body import JOINT_INDEX, PART_INDEX, PART_NAMES
 from ..garment_classes import IGNORE_LABEL, LABELS
-from ..garments.model import load_garment_model
+from ..garments.model import model_for
 from ..garments.precision import network_precision
 from ..garments.reconstruct import fit_code
 from .losses import vertex_normals
@@ -242,7 +242,7 @@ def lower_garment_by_models(body, state, target, labels, rng, iterations=40, lim
     with torch.no_grad():
         shape, pose = state.shape(), state.pose()
     for cls in ("pants", "skirt"):
-        model = (models or {}).get(cls) or load_garment_model(cls)
+        model = model_for(cls, body, models)
         relabelled = labels.copy()
         relabelled[lower] = LABELS[cls]
         samples = GarmentSamples(target.with_labels(relabelled), cls, rng, 1.0, limit=limit)
@@ -265,7 +265,7 @@ def long_hair_by_models(body, state, target, labels, rng, iterations=60, limit=3
     many. Only where the head has hair (at least 200 points) and the back is labelled as the top."""
     if np.sum(labels == LABELS["hair"]) < 200:
         return labels, 0
-    model = (models or {}).get("upper") or load_garment_model("upper")
+    model = model_for("upper", body, models)
     _, parts = body_offsets(body, state, target.points)
     trunk = np.nonzero((labels == LABELS["upper"]) & np.isin(parts, [PART_INDEX["torso"], PART_INDEX["neck"]]))[0]
     with torch.no_grad():

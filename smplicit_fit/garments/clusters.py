@@ -6,6 +6,8 @@ farthest-point sampling on the class's canonical body. Stored with the weights a
 import numpy as np
 from scipy.spatial import cKDTree
 
+from ..errors import InputError
+
 
 def farthest_point_indices(points: np.ndarray, count: int, seed: int = 0) -> np.ndarray:
     """Indices of `count` points spread over `points` (N, 3) by greedy farthest-point sampling."""
@@ -30,5 +32,6 @@ def select_clusters(canonical_vertices: np.ndarray, garment_point_sets, count: i
         near |= np.isfinite(distance)
     candidates = np.nonzero(near)[0]
     if len(candidates) < count:
-        raise ValueError(f"only {len(candidates)} body vertices lie near the training garments; need {count}")
+        raise InputError(f"only {len(candidates)} body vertices lie near the training garments, and the class "
+                         f"encodes points against {count}: a body mesh this coarse cannot carry the garment model")
     return np.sort(candidates[farthest_point_indices(canonical_vertices[candidates], count, seed)])

@@ -96,10 +96,10 @@ class GarmentModel(torch.nn.Module):
         return vertices[:, self.cluster_indices]
 
     def check_body(self, body) -> None:
-        if body.name != self.body_model and not (self.body_model == "anny" and body.name == "anny"):
+        if body.name != self.body_model:
             raise InputError(
                 f"the {self.cls} garment model was trained on the {self.body_model!r} body, not {body.name!r}; "
-                f"train one for it with `smplicit-fit train {self.cls} --body ...`"
+                f"train one for it (`smplicit-fit train {self.cls} --body SPEC --out DIR`) and pass it with --models DIR"
             )
 
     def box(self, body, shape: torch.Tensor):
@@ -153,6 +153,8 @@ class GarmentModel(torch.nn.Module):
             record = torch.load(path, map_location="cpu", weights_only=True)
         except Exception as error:  # a torch archive that does not load is a user file problem
             raise InputError(f"cannot read garment model {path}: {error}")
+        if not isinstance(record, dict) or not {"class", "cluster_indices", "decoder"} <= set(record):
+            raise InputError(f"{path} is not a garment model file (written by `smplicit-fit train`)")
         model = cls(
             record["class"], record["cluster_indices"].numpy(), record["box_margin_lo"], record["box_margin_hi"],
             record.get("body_model", "anny"), record.get("config"),
@@ -184,3 +186,31 @@ def load_garment_model(cls: str, path: str | None = None) -> GarmentModel:
     if model.cls != cls:
         raise InputError(f"{path} holds a {model.cls} model, not {cls}")
     return model
+
+
+def model_for(cls: str, body, models: dict | None = None) -> GarmentModel:
+    """The model of `cls` from `models` (class -> GarmentModel) or the shipped one, checked to fit `body`."""
+    model = (models or {}).get(cls) or load_garment_model(cls)
+    model.check_body(body)
+    return model
+
+
+def read_garment_models(paths) -> dict:
+    """class -> GarmentModel from model files and folders (a folder gives each CLASS.pt directly in it, as
+    `smplicit-fit train CLASS --out DIR` leaves it); a class given twice is refused."""
+    models, origin = {}, {}
+    for path in paths:
+        if os.path.isdir(path):
+            files = [os.path.join(path, f"{cls}.pt") for cls in CLASSES if os.path.isfile(os.path.join(path, f"{cls}.pt"))]
+            if not files:
+                raise InputError(f"{path} holds no garment model ({', '.join(c + '.pt' for c in CLASSES)})")
+        elif os.path.isfile(path):
+            files = [path]
+        else:
+            raise InputError(f"garment model file or folder not found: {path}")
+        for file in files:
+            model = GarmentModel.load(file)
+            if model.cls in models:
+                raise InputError(f"two {model.cls} models given: {origin[model.cls]} and {file}")
+            models[model.cls], origin[model.cls] = model, file
+    return models

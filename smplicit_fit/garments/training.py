@@ -15,6 +15,7 @@ import torch
 
 from ..body import load_body_model
 from ..determinism import deterministic_kernels
+from ..errors import InputError
 from ..garment_classes import CLASSES
 from .clusters import select_clusters
 from .model import CLUSTERS, LATENT_DIMS, GarmentModel, LatentSpace
@@ -159,6 +160,9 @@ def build_trainer(recipe: TrainingRecipe, data_dir: str, seed: int, device: str 
     rng = np.random.default_rng(seed)
     body = load_body_model(recipe.body)
     data = load_training_set(data_dir, recipe.cls)
+    if data.body_model != body.name:
+        raise InputError(f"{data_dir} holds garments made on the {data.body_model!r} body, not {body.name!r}: "
+                         f"make the data on the body you train for")
     pose_kind = GarmentModel(recipe.cls, [0], [0] * 3, [0] * 3).pose_kind
     with torch.no_grad():
         reference = body.canonical(body.default_shape(), pose_kind)[0].numpy()

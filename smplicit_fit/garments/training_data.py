@@ -24,6 +24,7 @@ class TrainingSet:
     params: list
     garment_vertices: list  # (M, 3) arrays, for cluster selection and box margins
     garment_faces: list
+    body_model: str  # the body the garments were made on (a body spec, as BodyModel.name gives it)
 
 
 def read_sample(path: str) -> dict:
@@ -44,15 +45,18 @@ def load_training_set(folder: str, cls: str, limit: int | None = None) -> Traini
         entries = entries[:limit]
     if not entries:
         raise InputError(f"{folder} holds no {cls} samples")
-    points, distances, occlusion, shapes, vertices, faces = [], [], [], [], [], []
+    points, distances, occlusion, shapes, vertices, faces, bodies = [], [], [], [], [], [], set()
     for entry in entries:
         data = read_sample(os.path.join(folder, entry["file"]))
+        bodies.add(str(data["body_model"]))
         points.append(data["points_m"])
         distances.append(data["distance"].astype(np.float32))
         occlusion.append(data["occlusion"].astype(np.float32) / 255.0)
         shapes.append(data["body_shape"])
         vertices.append(data["garment_vertices"].astype(np.float64))
         faces.append(data["garment_faces"].astype(np.int64))
+    if len(bodies) > 1:
+        raise InputError(f"{folder} mixes {cls} garments made on different bodies ({', '.join(sorted(bodies))})")
     n = min(len(p) for p in points)
     return TrainingSet(
         points=torch.as_tensor(np.stack([p[:n] for p in points])),
@@ -63,4 +67,5 @@ def load_training_set(folder: str, cls: str, limit: int | None = None) -> Traini
         params=[e["params"] for e in entries],
         garment_vertices=vertices,
         garment_faces=faces,
+        body_model=bodies.pop(),
     )
