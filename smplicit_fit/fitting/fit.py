@@ -132,7 +132,12 @@ def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=No
         raise InputError(f"unknown garment class(es) {', '.join(unknown)}; choose from {', '.join(CLASSES)}")
     # Every model the fit may use, loaded once and checked before any fitting: a body the garment models
     # were not trained on is refused here rather than after the body stages.
-    usable = garments or ([c for c in CLASSES if np.any(scan.labels == LABELS[c])] if scan.labels is not None else CLASSES)
+    if garments:
+        usable = garments
+    elif scan.labels is not None:
+        usable = [c for c in CLASSES if np.any(scan.labels == LABELS[c])]
+    else:
+        usable = CLASSES
     models = {cls: model_for(cls, body, models) for cls in usable}
     target = ScanTarget.from_scan(scan, recipe.max_points, seed)
     if len(scan.points) > recipe.max_points:
