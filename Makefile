@@ -34,6 +34,7 @@ bench: $(STAMP)
 	$(PY) bench/bench_wardrobe.py
 	$(PY) bench/bench_extract.py
 	$(PY) bench/bench_garment_model.py
+	$(PY) bench/bench_train.py
 	$(PY) bench/bench_fit.py
 	$(VENV)/bin/smplicit-fit bench --make 12 --seed 0 --out bench/results/sizer-like --force
 	$(PY) bench/summarise.py

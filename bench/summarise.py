@@ -78,6 +78,18 @@ def main():
             lines.append(f"- {cls} per type (mm): {per_type}; {settings.get('per_type')} held-out garments per type at "
                          f"{settings.get('resolution')}³, {settings.get('iterations')} z steps; {settings.get('random')} random samples")
         lines.append("")
+    training = load("train")
+    if training:
+        lines += ["## Training cost (`bench/bench_train.py`)", "",
+                  "A step's median time and the wardrobe's rate, each multiplied out to the recipe's iterations and garments.", "",
+                  "| class | iterations × points | step (as the recipe) | step (float32) | data | total (as the recipe) | total (float32) |",
+                  "|---|---|---|---|---|---|---|"]
+        for cls, e in training["classes"].items():
+            precision = "bfloat16 autocast" if e["recipe_bf16"] else "float32"
+            lines.append(f"| {cls} | {e['iterations']} × {e['points_per_garment']} | {e['step_recipe']['median_s']:.2f} s ({precision}) | "
+                         f"{e['step_float32']['median_s']:.2f} s | {60 * e['data_hours']:.0f} min | {e['hours_recipe']:.2f} h | {e['hours_float32']:.2f} h |")
+        lines += ["", f"All five: **{training['total_hours_recipe']:.1f} h** as the recipes say, {training['total_hours_float32']:.1f} h "
+                  f"in float32 (target ≤ {training['target_hours']:.0f} h), on {describe(training['machine'])}.", ""]
     fit = load("fit")
     if fit:
         s = fit["summary"]

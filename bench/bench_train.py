@@ -1,0 +1,95 @@
+"""Training cost of the shipped recipes on this machine: what `make weights` would take, class by class.
+
+Target (2 cores): a few hours for all five classes together, data included. A full retrain takes hours,
+so this measures its two parts and multiplies them out: the wardrobe's rate on a small sample of each
+recipe's data (the same settings, fewer garments), and the median time of a training step built from the
+recipe (a step's cost depends on its batch, points and network, not on how many garments the set holds).
+Recipes that ask for bfloat16 autocast are also timed in float32: without bfloat16 hardware the autocast
+is emulated and costs more than it saves.
+Without bfloat16 hardware a step under the emulated autocast takes 15x the float32 one (26 s against 1.9 s for
+upper on a 2-core AMD EPYC), so the whole run takes about 20 min there.
+Run: python bench/bench_train.py [--classes upper,pants] [--garments 16] [--steps 6]
+"""
+import argparse
+import copy
+import os
+import statistics
+import sys
+import tempfile
+import time
+
+import torch
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from common import StolenShare, write_result  # noqa: E402
+
+from smplicit_fit.config import load_toml  # noqa: E402
+from smplicit_fit.garments.training import TrainingRecipe, build_trainer  # noqa: E402
+from smplicit_fit.resources import recipe_path  # noqa: E402
+from smplicit_fit.wardrobe import dataset  # noqa: E402
+
+TARGET_HOURS = 4.0
+
+
+def data_seconds_per_garment(recipe: TrainingRecipe, folder: str, garments: int) -> float:
+    start = time.perf_counter()
+    dataset.generate_garments(folder, garments, [recipe.cls], seed=recipe.data.seed, jobs=2,
+                              garments_per_body=recipe.data.per_body, n_points=recipe.data.points,
+                              body_spec=recipe.body, boundary_share=recipe.data.boundary_share)
+    return (time.perf_counter() - start) / garments
+
+
+def step_seconds(recipe: TrainingRecipe, folder: str, steps: int, bf16: bool) -> dict:
+    recipe = copy.deepcopy(recipe)
+    recipe.train.bf16 = bf16
+    trainer = build_trainer(recipe, folder, seed=0)
+    for _ in range(2):  # first steps allocate and warm the caches
+        trainer.step()
+    times = []
+    with StolenShare() as stolen:
+        for _ in range(steps):
+            start = time.perf_counter()
+            trainer.step()
+            times.append(time.perf_counter() - start)
+    return {"median_s": statistics.median(times), "min_s": min(times), "max_s": max(times), "steps": steps,
+            "stolen_share": stolen.share}
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--classes", default="upper,pants,skirt,shoes,hair")
+    parser.add_argument("--garments", type=int, default=16, help="garments made to time the data (per class)")
+    parser.add_argument("--steps", type=int, default=6, help="timed training steps per precision")
+    args = parser.parse_args()
+    result = {"target_hours": TARGET_HOURS, "garments_timed": args.garments, "classes": {}}
+    total_recipe = total_float32 = 0.0
+    print(f"{'class':6} {'data h':>7} {'iters':>6} {'points':>6} {'recipe s/it':>11} {'float32 s/it':>12} "
+          f"{'recipe h':>8} {'float32 h':>9}")
+    for cls in args.classes.split(","):
+        recipe = load_toml(recipe_path(f"train-{cls}.toml"), TrainingRecipe)
+        torch.set_num_threads(recipe.train.threads)
+        with tempfile.TemporaryDirectory() as folder:
+            per_garment = data_seconds_per_garment(recipe, folder, args.garments)
+            as_recipe = step_seconds(recipe, folder, args.steps, recipe.train.bf16)
+            float32 = step_seconds(recipe, folder, args.steps, False) if recipe.train.bf16 else as_recipe
+        data_h = per_garment * recipe.data.garments / 3600
+        recipe_h = data_h + as_recipe["median_s"] * recipe.train.iterations / 3600
+        float32_h = data_h + float32["median_s"] * recipe.train.iterations / 3600
+        total_recipe += recipe_h
+        total_float32 += float32_h
+        result["classes"][cls] = {
+            "data_garments": recipe.data.garments, "data_s_per_garment": per_garment, "data_hours": data_h,
+            "iterations": recipe.train.iterations, "points_per_garment": recipe.train.points_per_garment,
+            "recipe_bf16": recipe.train.bf16, "step_recipe": as_recipe, "step_float32": float32,
+            "hours_recipe": recipe_h, "hours_float32": float32_h,
+        }
+        print(f"{cls:6} {data_h:7.2f} {recipe.train.iterations:6d} {recipe.train.points_per_garment:6d} "
+              f"{as_recipe['median_s']:11.3f} {float32['median_s']:12.3f} {recipe_h:8.2f} {float32_h:9.2f}", flush=True)
+        result["total_hours_recipe"] = total_recipe
+        result["total_hours_float32"] = total_float32
+        write_result("train", result)  # after every class: emulated bfloat16 steps are slow, a stopped run keeps its rows
+    print(f"all    {total_recipe:.2f} h as the recipes say, {total_float32:.2f} h in float32 (target <= {TARGET_HOURS} h)")
+
+
+if __name__ == "__main__":
+    main()
