@@ -88,7 +88,7 @@ def main():
             precision = "bfloat16 autocast" if e["recipe_bf16"] else "float32"
             lines.append(f"| {cls} | {e['iterations']} × {e['points_per_garment']} | {e['step_recipe']['median_s']:.2f} s ({precision}) | "
                          f"{e['step_float32']['median_s']:.2f} s | {60 * e['data_hours']:.0f} min | {e['hours_recipe']:.2f} h | {e['hours_float32']:.2f} h |")
-        lines += ["", f"All five: **{training['total_hours_recipe']:.1f} h** as the recipes say, {training['total_hours_float32']:.1f} h "
+        lines += ["", f"All {len(training['classes'])} classes: **{training['total_hours_recipe']:.1f} h** as the recipes say, {training['total_hours_float32']:.1f} h "
                   f"in float32 (target ≤ {training['target_hours']:.0f} h), on {describe(training['machine'])}.", ""]
     fit = load("fit")
     if fit:
