@@ -13,7 +13,6 @@ Run: python bench/bench_train.py [--classes upper,pants] [--garments 16] [--step
 import argparse
 import copy
 import os
-import statistics
 import sys
 import tempfile
 import time
@@ -21,7 +20,7 @@ import time
 import torch
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import StolenShare, write_result  # noqa: E402
+from common import StolenShare, median_time, write_result  # noqa: E402
 
 from smplicit_fit.config import load_toml  # noqa: E402
 from smplicit_fit.garments.training import TrainingRecipe, build_trainer  # noqa: E402
@@ -43,16 +42,9 @@ def step_seconds(recipe: TrainingRecipe, folder: str, steps: int, bf16: bool) ->
     recipe = copy.deepcopy(recipe)
     recipe.train.bf16 = bf16
     trainer = build_trainer(recipe, folder, seed=0)
-    for _ in range(2):  # first steps allocate and warm the caches
-        trainer.step()
-    times = []
-    with StolenShare() as stolen:
-        for _ in range(steps):
-            start = time.perf_counter()
-            trainer.step()
-            times.append(time.perf_counter() - start)
-    return {"median_s": statistics.median(times), "min_s": min(times), "max_s": max(times), "steps": steps,
-            "stolen_share": stolen.share}
+    with StolenShare() as stolen:  # the two warm-up steps allocate and warm the caches
+        timing = median_time(trainer.step, repeats=steps, warmup=2)
+    return {**timing, "stolen_share": stolen.share}
 
 
 def main():
