@@ -9,6 +9,7 @@ from smplicit_fit.body import load_body_model
 from smplicit_fit.config import load_toml
 from smplicit_fit.errors import InputError
 from smplicit_fit.garment_classes import CLASSES
+from smplicit_fit.garments.precision import bf16_helps
 from smplicit_fit.garments.training import TrainingRecipe, train
 from smplicit_fit.resources import recipe_path
 from smplicit_fit.wardrobe import dataset
@@ -61,6 +62,9 @@ def run(args):
         raise InputError(f"the recipe trains {recipe.cls!r}, not {args.cls!r}")
     recipe.body = load_body_model(args.body or recipe.body).name  # a checked spec, its path made absolute
     progress = Progress(args.quiet)
+    if recipe.train.bf16 and args.device == "cpu" and not bf16_helps():
+        progress.say("note: the recipe trains under bfloat16 autocast, which this CPU emulates (no AMX or AVX-512 BF16): "
+                     "its steps run 1.6x to 14x slower than float32 steps on the CPUs measured; the recipe is followed as written")
     if args.force and os.path.isdir(args.out):
         shutil.rmtree(args.out)
     os.makedirs(args.out, exist_ok=True)

@@ -242,3 +242,23 @@ def test_training_resumes_to_the_same_model_and_standardises_the_cut_codes(tmp_p
     assert resumed.config["iterations"] == 4 and resumed.config["recipe"]["train"]["cut_norm"]
     spread = np.sqrt(np.diag(whole.latent.covariance) * (garments - 1) / garments)[: whole.cut_dim]  # population spread
     assert np.allclose(spread, 0.2, atol=0.01), spread
+
+
+@pytest.mark.parametrize("hardware", [False, True])
+def test_train_says_when_its_bfloat16_is_emulated(tmp_path, monkeypatch, capsys, hardware):
+    """A recipe asking for bfloat16 autocast is followed as written, and on a CPU without bfloat16 hardware
+    the command says first that its steps will be slow there."""
+    import cli.train_cmd
+    from cli.main import main
+    from smplicit_fit.wardrobe import dataset
+
+    data = str(tmp_path / "data")
+    dataset.generate_garments(data, 2, ["shoes"], seed=3, jobs=1, garments_per_body=2, n_points=2000)
+    recipe = tmp_path / "bf16.toml"
+    recipe.write_text('cls = "shoes"\n[data]\ngarments = 2\nseed = 3\nper_body = 2\npoints = 2000\n'
+                      "[train]\niterations = 2\nbatch_garments = 2\npoints_per_garment = 128\nbf16 = true\nthreads = 1\n")
+    monkeypatch.setattr(cli.train_cmd, "bf16_helps", lambda: hardware)
+    assert main(["train", "shoes", "--data", data, "--config", str(recipe), "--out", str(tmp_path / "run")]) == 0
+    said = capsys.readouterr().err
+    assert ("emulates" in said) == (not hardware)
+    assert GarmentModel.load(str(tmp_path / "run" / "shoes.pt")).config["recipe"]["train"]["bf16"]
