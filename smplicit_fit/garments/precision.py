@@ -2,7 +2,8 @@
 
 The upper and pants networks were trained under bfloat16 autocast (shoes, skirt and hair in float32);
 on CPUs with AMX or AVX-512 BF16 the trunk then runs several times faster than in float32 (the first
-layer always stays float32, see network.py). Elsewhere bfloat16 is emulated and slower, so it is used only where it helps."""
+layer always stays float32, see network.py). Elsewhere bfloat16 is emulated and slower, so it is used
+only where it helps."""
 import functools
 
 import torch
