@@ -6,8 +6,8 @@ recipe's data (the same settings, fewer garments), and the median time of a trai
 recipe (a step's cost depends on its batch, points and network, not on how many garments the set holds).
 Recipes that ask for bfloat16 autocast are also timed in float32: without bfloat16 hardware the autocast
 is emulated and costs more than it saves.
-Without bfloat16 hardware a step under the emulated autocast takes 15x the float32 one (26 s against 1.9 s for
-upper on a 2-core AMD EPYC), so the whole run takes about 20 min there.
+Without bfloat16 hardware a step under the emulated autocast takes 14x the float32 one (26 s against
+1.9 s for upper on a 2-core AMD EPYC), so a run over four bfloat16 recipes took about 20 min there.
 Run: python bench/bench_train.py [--classes upper,pants] [--garments 16] [--steps 6]
 """
 import argparse
@@ -23,18 +23,17 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from common import StolenShare, median_time, write_result  # noqa: E402
 
 from smplicit_fit.config import load_toml  # noqa: E402
-from smplicit_fit.garments.training import TrainingRecipe, build_trainer  # noqa: E402
+from smplicit_fit.garments.training import TrainingRecipe, build_trainer, make_training_garments  # noqa: E402
 from smplicit_fit.resources import recipe_path  # noqa: E402
-from smplicit_fit.wardrobe import dataset  # noqa: E402
 
 TARGET_HOURS = 4.0
 
 
 def data_seconds_per_garment(recipe: TrainingRecipe, folder: str, garments: int) -> float:
+    sample = copy.deepcopy(recipe)
+    sample.data.garments = garments
     start = time.perf_counter()
-    dataset.generate_garments(folder, garments, [recipe.cls], seed=recipe.data.seed, jobs=2,
-                              garments_per_body=recipe.data.per_body, n_points=recipe.data.points,
-                              body_spec=recipe.body, boundary_share=recipe.data.boundary_share)
+    make_training_garments(sample, folder)
     return (time.perf_counter() - start) / garments
 
 

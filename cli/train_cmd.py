@@ -10,9 +10,8 @@ from smplicit_fit.config import load_toml
 from smplicit_fit.errors import InputError
 from smplicit_fit.garment_classes import CLASSES
 from smplicit_fit.garments.precision import bf16_helps
-from smplicit_fit.garments.training import TrainingRecipe, train
+from smplicit_fit.garments.training import TrainingRecipe, make_training_garments, train
 from smplicit_fit.resources import recipe_path
-from smplicit_fit.wardrobe import dataset
 
 from .progress import Progress
 
@@ -43,11 +42,7 @@ def _make_data(recipe, folder, jobs, progress):
         return
     shutil.rmtree(folder, ignore_errors=True)
     with progress.bar(recipe.data.garments, f"{recipe.cls} training data", unit="garment") as bar:
-        dataset.generate_garments(
-            folder, recipe.data.garments, [recipe.cls], seed=recipe.data.seed, jobs=jobs,
-            garments_per_body=recipe.data.per_body, n_points=recipe.data.points, body_spec=recipe.body, on_progress=bar.update,
-            boundary_share=recipe.data.boundary_share,
-        )
+        make_training_garments(recipe, folder, jobs, on_progress=bar.update)
     with open(stamp, "w") as handle:
         json.dump(wanted, handle)
 

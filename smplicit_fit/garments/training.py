@@ -17,6 +17,7 @@ from ..body import load_body_model
 from ..determinism import deterministic_kernels
 from ..errors import InputError
 from ..garment_classes import CLASSES
+from ..wardrobe import dataset
 from .clusters import select_clusters
 from .model import CLUSTERS, LATENT_DIMS, GarmentModel, LatentSpace
 from .network import CutEncoder
@@ -55,6 +56,15 @@ class TrainingRecipe:
     body: str = "anny"
     data: DataConfig = field(default_factory=DataConfig)
     train: TrainConfig = field(default_factory=TrainConfig)
+
+
+def make_training_garments(recipe: TrainingRecipe, folder: str, jobs: int = 2, on_progress=None):
+    """The recipe's training garments under folder: its class, body and data settings."""
+    data = recipe.data
+    return dataset.generate_garments(
+        folder, data.garments, [recipe.cls], seed=data.seed, jobs=jobs, garments_per_body=data.per_body,
+        n_points=data.points, body_spec=recipe.body, on_progress=on_progress, boundary_share=data.boundary_share,
+    )
 
 
 def learning_rate(config: TrainConfig, iteration: int) -> float:
