@@ -58,6 +58,8 @@ def main():
           f"{'recipe h':>8} {'float32 h':>9}")
     for cls in args.classes.split(","):
         recipe = load_toml(recipe_path(f"train-{cls}.toml"), TrainingRecipe)
+        if args.garments < recipe.train.batch_garments:  # a step draws min(batch, set size): fewer would time a cheaper step
+            parser.error(f"--garments {args.garments}: {cls}'s steps draw {recipe.train.batch_garments} garments; make at least that many")
         torch.set_num_threads(recipe.train.threads)
         with tempfile.TemporaryDirectory() as folder:
             per_garment = data_seconds_per_garment(recipe, folder, args.garments)
