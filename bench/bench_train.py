@@ -7,7 +7,8 @@ recipe (a step's cost depends on its batch, points and network, not on how many 
 Recipes that ask for bfloat16 autocast are also timed in float32: without bfloat16 hardware the autocast
 is emulated and costs more than it saves.
 Without bfloat16 hardware a step under the emulated autocast takes 14x the float32 one (26 s against
-1.9 s for upper on a 2-core AMD EPYC), so a run over four bfloat16 recipes took about 20 min there.
+1.9 s for upper on a 2-core AMD EPYC); a run over the four recipes that then asked for it took about
+20 min there (only upper's still does).
 Run: python bench/bench_train.py [--classes upper,pants] [--garments 16] [--steps 6]
 """
 import argparse
