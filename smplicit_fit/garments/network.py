@@ -6,6 +6,9 @@ point encoding (3K) -> 128 -> 256; z_cut concatenated raw; trunk (128 + 256 + |z
 A p + c(beta) with A the sum of its 3-column blocks and c(beta) = b - sum_k W_k v_k(beta): c is computed
 once per body and each point costs a 3-wide product however large K is (exactly, not approximately).
 ReLUs act in place: on CPU the activations' memory traffic, not the products, bounds a batch of points.
+The per-point layers see the points as one (B*N, W) matrix: a linear layer on a (B, N, W) input returns a
+view of its product, and an in-place ReLU on a view makes autograd copy the whole activation back in the
+backward pass (a quarter of a training step's time; the same products, bit for bit).
 """
 import torch
 from torch import nn
@@ -52,8 +55,8 @@ class GarmentDecoder(nn.Module):
         be rounded to millimetres."""
         with torch.autocast(points.device.type, enabled=False):
             h = torch.relu_(points.float() @ self.point_matrix().float().T + bias.float()[:, None, :])
-        h = torch.relu_(self.point_out(h))
-        return h @ self._first_layer_columns()[1].T
+        h = torch.relu_(self.point_out(h.flatten(0, -2)))
+        return (h @ self._first_layer_columns()[1].T).view(*points.shape[:-1], -1)
 
     def from_point_features(self, features: torch.Tensor, z_cut: torch.Tensor, z_style: torch.Tensor) -> torch.Tensor:
         """Distances (B, N) from `point_features` and the codes."""
@@ -62,7 +65,7 @@ class GarmentDecoder(nn.Module):
         style_columns, _, cut_columns = self._first_layer_columns()
         per_code = self.style_net(z_style) @ style_columns.T + z_cut @ cut_columns.T + self.trunk[0].bias
         x = torch.relu_(features + per_code[:, None, :])
-        return self.trunk[2:](x)[..., 0]
+        return self.trunk[2:](x.flatten(0, -2)).view(x.shape[:-1])
 
     def fold_for_evaluation(self) -> "GarmentDecoder":
         """Plain weights instead of weight normalisation, and subnormal weights (|w| < 1.2e-38) set to zero.
