@@ -8,7 +8,8 @@ Recipes that ask for bfloat16 autocast are also timed in float32: without bfloat
 is emulated and costs more than it saves.
 Without bfloat16 hardware a step under the emulated autocast takes 14x the float32 one (26 s against
 1.9 s for upper on a 2-core AMD EPYC); a run over the four recipes that then asked for it took about
-20 min there (only upper's still does).
+20 min there (only upper's still does). On a 2-core Xeon with AVX-512 but no BF16 it is 2.3x (5.6 s
+against 2.4 s, after the per-point layers stopped copying their activations back in the backward pass).
 Run: python bench/bench_train.py [--classes upper,pants] [--garments 16] [--steps 6]
 """
 import argparse

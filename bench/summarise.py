@@ -110,7 +110,10 @@ def main():
             lines.append(f"Automatic segmentation: {100 * s['segmentation_accuracy_median']:.0f}% of vertices labelled as in the "
                          f"truth (median of {len(fit['segment'])} unlabelled scans, worst "
                          f"{100 * min(r['accuracy'] for r in fit['segment']):.0f}%; target ≥ 85%).")
-        lines += ["", f"Measured on {describe(fit['machine'])}."]
+        data = fit.get("data", "")
+        source = (f"wardrobe scans made by the bench ({data.split(', ')[1]})" if data.startswith("made") else
+                  f"the scans in `{os.path.basename(data.rstrip('/')) or data}`")
+        lines += ["", f"Measured on {describe(fit['machine'])}, {source}."]
         for part, other in fit.get("part_machines", {}).items():
             lines.append(f"The {part} part was carried over from an earlier run on {describe(other)}.")
         lines.append("")

@@ -169,8 +169,8 @@ def run_garments(stage: Stage, state, target, context, progress=None) -> StageRe
     """Eq. 5 for all garments jointly; the body is re-unposed every iteration only if it is free.
 
     With the body still, the code-independent part of each network is computed once for all of the stage's
-    samples (`point_features`), and each step only what the codes touch (upper, 6000 samples, 2 cores without
-    bfloat16: 90 against 104 ms a step with its gradient)."""
+    samples (`point_features`), and each step only what the codes touch (upper, 6000 samples, 2-core Xeon
+    without bfloat16: about 80 against 100 ms a step with its gradient)."""
     body = state.body
     state.free(stage.free)
     groups = state.param_groups(stage.free, stage.lr)
