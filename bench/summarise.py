@@ -53,7 +53,7 @@ def main():
         for cls, e in extract["classes"].items():
             dense = f"{e['dense_s']:.1f} s ({e['speedup']:.0f}× slower)" if "dense_s" in e else ""
             lines.append(f"| {cls} | {e['median_s']:.2f} s | {e['evaluations']} | {dense} |")
-        lines.append("")
+        lines += ["", f"Target ≤ 2 s a garment; measured on {describe(extract.get('machine'))}.", ""]
     model = load("garment_model")
     if model:
         lines += ["## Garment models (`bench/bench_garment_model.py`)", "",
