@@ -45,7 +45,6 @@ def test_decoder_shapes_and_gradients(anny_body):
     assert shape.grad is not None and float(shape.grad.abs().sum()) > 0
 
 
-
 def _autograd_nodes(output):
     seen, stack = set(), [output.grad_fn]
     while stack:
@@ -59,7 +58,7 @@ def _autograd_nodes(output):
 
 def test_backward_does_not_copy_the_point_activations_back():
     """An in-place ReLU on a view of a layer's output makes autograd copy the whole activation in the
-    backward pass (CopySlices); on (B, N, W) batches that was a quarter of a training step."""
+    backward pass (CopySlices); on (B, N, W) batches that was a fifth of a training step."""
     torch.manual_seed(0)
     decoder = GarmentDecoder(5, 6, 12)
     points = torch.randn(2, 40, 3) * 0.2
@@ -69,9 +68,10 @@ def test_backward_does_not_copy_the_point_activations_back():
     assert distances.shape == (2, 40)
     nodes = _autograd_nodes(distances)
     assert "AddmmBackward0" in nodes and not nodes & {"CopySlices", "AsStridedBackward0"}
-    # The same distances as the trunk applied point by point to one body at a time.
+    # Flattening the batch mixes no bodies: a few of one body's points, alone, get the same distances.
     first = decoder(points[:1, :7], bias[:1], z_cut[:1], z_style[:1])
     assert torch.allclose(first, distances[:1, :7], atol=1e-6)
+
 
 def test_folded_decoder_has_no_subnormal_weights_and_computes_the_same():
     decoder = GarmentDecoder(20, 6, 12)

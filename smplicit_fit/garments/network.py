@@ -8,7 +8,7 @@ once per body and each point costs a 3-wide product however large K is (exactly,
 ReLUs act in place: on CPU the activations' memory traffic, not the products, bounds a batch of points.
 The per-point layers see the points as one (B*N, W) matrix: a linear layer on a (B, N, W) input returns a
 view of its product, and an in-place ReLU on a view makes autograd copy the whole activation back in the
-backward pass (a quarter of a training step's time; the same products, bit for bit).
+backward pass (a fifth of a training step's time; the same products, bit for bit).
 """
 import torch
 from torch import nn
