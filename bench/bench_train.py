@@ -8,12 +8,15 @@ Recipes that ask for bfloat16 autocast are also timed in float32: without bfloat
 is emulated and costs more than it saves.
 Without bfloat16 hardware a step under the emulated autocast takes 14x the float32 one (26 s against
 1.9 s for upper on a 2-core AMD EPYC); a run over the four recipes that then asked for it took about
-20 min there (only upper's still does). On a 2-core Xeon with AVX-512 but no BF16 it is 2.3x (5.6 s
-against 2.4 s, after the per-point layers stopped copying their activations back in the backward pass).
+20 min there. On a 2-core Xeon with AVX-512 but no BF16 it is 2.3x (5.6 s against 2.4 s for upper's
+earlier recipe). No shipped recipe asks for it now.
+Classes an earlier run timed on the same kind of machine are kept, so one changed recipe can be re-timed
+alone; the totals are over every class kept.
 Run: python bench/bench_train.py [--classes upper,pants] [--garments 16] [--steps 6]
 """
 import argparse
 import copy
+import json
 import os
 import sys
 import tempfile
@@ -22,13 +25,34 @@ import time
 import torch
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import StolenShare, median_time, write_result  # noqa: E402
+from common import StolenShare, machine, median_time, write_result  # noqa: E402
 
 from smplicit_fit.config import load_toml  # noqa: E402
+from smplicit_fit.garment_classes import CLASSES  # noqa: E402
 from smplicit_fit.garments.training import TrainingRecipe, build_trainer, make_training_garments  # noqa: E402
 from smplicit_fit.resources import recipe_path  # noqa: E402
 
 TARGET_HOURS = 4.0
+RESULT_PATH = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results", "train.json")
+
+
+def earlier_classes() -> dict:
+    """The classes of the last run that it timed on this kind of machine (times from others do not add up)
+    with the recipe as it stands."""
+    if not os.path.isfile(RESULT_PATH):
+        return {}
+    with open(RESULT_PATH) as handle:
+        earlier = json.load(handle)
+    if any(earlier.get("machine", {}).get(k) != machine()[k] for k in ("cpu_model", "cpu_count", "threads", "bf16_hardware")):
+        return {}
+    kept = {}
+    for cls, entry in earlier.get("classes", {}).items():
+        recipe = load_toml(recipe_path(f"train-{cls}.toml"), TrainingRecipe)
+        now = {"data_garments": recipe.data.garments, "iterations": recipe.train.iterations,
+               "points_per_garment": recipe.train.points_per_garment, "recipe_bf16": recipe.train.bf16}
+        if all(entry.get(k) == v for k, v in now.items()):
+            kept[cls] = entry
+    return kept
 
 
 def data_seconds_per_garment(recipe: TrainingRecipe, folder: str, garments: int) -> float:
@@ -54,8 +78,7 @@ def main():
     parser.add_argument("--garments", type=int, default=16, help="garments made to time the data (per class)")
     parser.add_argument("--steps", type=int, default=6, help="timed training steps per precision")
     args = parser.parse_args()
-    result = {"target_hours": TARGET_HOURS, "garments_timed": args.garments, "classes": {}}
-    total_recipe = total_float32 = 0.0
+    result = {"target_hours": TARGET_HOURS, "garments_timed": args.garments, "classes": earlier_classes()}
     print(f"{'class':6} {'data h':>7} {'iters':>6} {'points':>6} {'recipe s/it':>11} {'float32 s/it':>12} "
           f"{'recipe h':>8} {'float32 h':>9}")
     for cls in args.classes.split(","):
@@ -70,8 +93,6 @@ def main():
         data_h = per_garment * recipe.data.garments / 3600
         recipe_h = data_h + as_recipe["median_s"] * recipe.train.iterations / 3600
         float32_h = data_h + float32["median_s"] * recipe.train.iterations / 3600
-        total_recipe += recipe_h
-        total_float32 += float32_h
         result["classes"][cls] = {
             "data_garments": recipe.data.garments, "data_s_per_garment": per_garment, "data_hours": data_h,
             "iterations": recipe.train.iterations, "points_per_garment": recipe.train.points_per_garment,
@@ -80,10 +101,13 @@ def main():
         }
         print(f"{cls:6} {data_h:7.2f} {recipe.train.iterations:6d} {recipe.train.points_per_garment:6d} "
               f"{as_recipe['median_s']:11.3f} {float32['median_s']:12.3f} {recipe_h:8.2f} {float32_h:9.2f}", flush=True)
+        result["classes"] = {c: result["classes"][c] for c in CLASSES if c in result["classes"]}  # the usual order
+        total_recipe = sum(entry["hours_recipe"] for entry in result["classes"].values())
+        total_float32 = sum(entry["hours_float32"] for entry in result["classes"].values())
         result["total_hours_recipe"] = total_recipe
         result["total_hours_float32"] = total_float32
         write_result("train", result)  # after every class: emulated bfloat16 steps are slow, a stopped run keeps its rows
-    print(f"all    {total_recipe:.2f} h as the recipes say, {total_float32:.2f} h in float32 (target <= {TARGET_HOURS} h)")
+    print(f"all {len(result['classes'])} classes: {total_recipe:.2f} h as the recipes say, {total_float32:.2f} h in float32 (target <= {TARGET_HOURS} h)")
 
 
 if __name__ == "__main__":

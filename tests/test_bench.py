@@ -110,3 +110,33 @@ def test_two_scan_bench_writes_a_well_formed_report(tmp_path):
     body_only = [s["methods"]["body only"]["classes"]["upper"]["to_surface_mm"] for s in data["scans"]]
     assert all(u < b for u, b in zip(upper, body_only))  # garments explain their points better than the naked body
     assert report["summary"]["smplicit-fit"]["body_error_mm"] < 60
+
+
+def test_training_bench_keeps_only_earlier_classes_timed_here_with_the_recipe_as_it_stands(tmp_path, monkeypatch):
+    """Re-timing one recipe keeps the others' rows, but never rows from another machine or an older recipe:
+    the total must add up times that belong together."""
+    import importlib.util
+
+    from smplicit_fit.config import load_toml
+    from smplicit_fit.garments.training import TrainingRecipe
+    from smplicit_fit.resources import recipe_path
+
+    spec = importlib.util.spec_from_file_location("bench_train", os.path.join(os.path.dirname(__file__), "..", "bench", "bench_train.py"))
+    bench_train = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench_train)
+
+    def row(cls, **changed):
+        recipe = load_toml(recipe_path(f"train-{cls}.toml"), TrainingRecipe)
+        entry = {"data_garments": recipe.data.garments, "iterations": recipe.train.iterations,
+                 "points_per_garment": recipe.train.points_per_garment, "recipe_bf16": recipe.train.bf16,
+                 "hours_recipe": 1.0, "hours_float32": 1.0}
+        return {**entry, **changed}
+
+    earlier = {"machine": bench_train.machine(), "classes": {"pants": row("pants"), "skirt": row("skirt", points_per_garment=1)}}
+    path = tmp_path / "train.json"
+    path.write_text(json.dumps(earlier))
+    monkeypatch.setattr(bench_train, "RESULT_PATH", str(path))
+    assert bench_train.earlier_classes() == {"pants": row("pants")}
+    earlier["machine"]["cpu_count"] += 1
+    path.write_text(json.dumps(earlier))
+    assert bench_train.earlier_classes() == {}

@@ -234,6 +234,22 @@ def test_shipped_weights_load_and_prototypes_have_their_topology(anny_body, cls)
 
 
 @pytest.mark.parametrize("cls", CLASSES)
+def test_shipped_weights_were_made_by_the_shipped_recipe(cls):
+    """`make weights` re-makes the shipped models only if each carries the recipe file as it stands."""
+    from dataclasses import asdict
+
+    from smplicit_fit.config import load_toml
+    from smplicit_fit.garments.training import TrainingRecipe
+    from smplicit_fit.resources import recipe_path
+
+    recipe = asdict(load_toml(recipe_path(f"train-{cls}.toml"), TrainingRecipe))
+    config = load_garment_model(cls).config
+    assert config["recipe"] == recipe and config["seed"] == 0
+    assert config["iterations"] == recipe["train"]["iterations"]
+    assert config["training_garments"] == recipe["data"]["garments"]
+
+
+@pytest.mark.parametrize("cls", CLASSES)
 def test_shipped_cut_codes_vary_across_training_garments(cls):
     """z_cut must carry the garments' cut: a collapsed encoder leaves every code the same."""
     model = load_garment_model(cls)

@@ -1,9 +1,8 @@
 """bfloat16 evaluation of the garment networks where the CPU does it in hardware.
 
-The upper network was trained under bfloat16 autocast (shoes, pants, skirt and hair in float32);
-on CPUs with AMX or AVX-512 BF16 the trunk then runs several times faster than in float32 (the first
-layer always stays float32, see network.py). Elsewhere bfloat16 is emulated and slower, so it is used
-only where it helps."""
+All five shipped networks were trained in float32. On CPUs with AMX or AVX-512 BF16 their trunks run
+several times faster in bfloat16 (the first layer always stays float32, see network.py). Elsewhere
+bfloat16 is emulated and slower, so it is used only where it helps."""
 import functools
 
 import torch

@@ -45,7 +45,8 @@ class TrainConfig:
     latent_weight: float = 1e-4
     code_lr: float = 1e-2  # auto-decoded style codes move only when their garment is drawn: a larger step
     cut_norm: bool = False  # z_cut standardised over the training set (network.CutEncoder)
-    bf16: bool = True  # bfloat16 autocast where the CPU supports it (AMX); the first layer stays float32
+    bf16: bool = False  # bfloat16 autocast: fast with AMX or AVX-512 BF16, emulated and slower elsewhere; float32
+                        # makes the same model on any CPU. The first layer stays float32 either way
     checkpoint_every: int = 250
     threads: int = 2
 
