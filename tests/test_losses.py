@@ -52,3 +52,46 @@ def test_skin_term_pulls_the_body_onto_the_scan(anny_body):
         state.translation -= 0.01 * state.translation.grad / state.translation.grad.norm()
     after = terms(state, {"skin": 1.0}, np.random.default_rng(0), 3000, 0.03)["skin"]
     assert float(after.detach()) < 0.8 * float(before.detach())
+
+
+def test_free_space_below_shorts_reaches_down_to_the_soles():
+    """Two bare legs under a pair of shorts: the pants' free-space samples must reach the shins and the
+    feet (distance d_max there), or nothing tells the fit that the garment's legs stop at the thighs. An
+    upper garment's samples stay near its own bounds."""
+    from smplicit_fit.garment_classes import D_MAX, LABELS
+
+    rng = np.random.default_rng(0)
+    legs = np.concatenate([np.column_stack([np.full(900, x), np.linspace(-0.9, 0.0, 900), np.zeros(900)]) for x in (-0.1, 0.1)])
+    torso = np.column_stack([rng.uniform(-0.15, 0.15, 1500), rng.uniform(0.0, 0.6, 1500), rng.uniform(-0.1, 0.1, 1500)])
+    points = np.concatenate([legs, torso])
+    labels = np.zeros(len(points), np.uint8)
+    labels[: len(legs)][legs[:, 1] > -0.25] = LABELS["pants"]
+    labels[len(legs) :][torso[:, 1] > 0.1] = LABELS["upper"]
+    target = ScanTarget(points, np.tile([0.0, 0.0, 1.0], (len(points), 1)), labels, cKDTree(points))
+
+    samples, distance = target.free_space_samples("pants", 3000, rng)
+    shins = samples[:, 1] < -0.5
+    assert shins.sum() > 200 and (samples[:, 1] < -0.8).sum() > 50
+    assert np.all(distance[shins] == D_MAX["pants"])
+    upper, _ = target.free_space_samples("upper", 3000, rng)
+    assert upper[:, 1].min() > 0.1 - 0.15 - 0.12  # its bounds, the reach and four of the wider sigma
+
+
+def test_free_space_beside_short_sleeves_reaches_out_to_the_hands():
+    """Bare arms held out from a T-shirt's short sleeves: the upper garment's free-space samples must reach
+    the forearms (distance d_max there), or nothing tells the fit that its sleeves stop at the elbows."""
+    from smplicit_fit.garment_classes import D_MAX, LABELS
+
+    rng = np.random.default_rng(0)
+    arms = np.column_stack([np.linspace(-0.8, 0.8, 1600), np.full(1600, 0.5), np.zeros(1600)])
+    torso = np.column_stack([rng.uniform(-0.15, 0.15, 1500), rng.uniform(0.0, 0.6, 1500), rng.uniform(-0.1, 0.1, 1500)])
+    points = np.concatenate([arms, torso])
+    labels = np.zeros(len(points), np.uint8)
+    labels[: len(arms)][np.abs(arms[:, 0]) < 0.3] = LABELS["upper"]
+    labels[len(arms) :] = LABELS["upper"]
+    target = ScanTarget(points, np.tile([0.0, 0.0, 1.0], (len(points), 1)), labels, cKDTree(points))
+
+    samples, distance = target.free_space_samples("upper", 3000, rng)
+    forearms = np.abs(samples[:, 0]) > 0.55
+    assert forearms.sum() > 100 and (np.abs(samples[:, 0]) > 0.7).sum() > 30
+    assert np.all(distance[forearms] == D_MAX["upper"])

@@ -9,6 +9,9 @@ from scipy.spatial import cKDTree
 
 from ..garment_classes import CLASSES, D_MAX, LABELS
 
+LEG_CLASSES = ("pants", "skirt")  # garments that may end anywhere down the legs
+ARM_CLASSES = ("upper",)  # garments whose sleeves may end anywhere along the arms
+
 
 @dataclass
 class ScanTarget:
@@ -87,12 +90,18 @@ class ScanTarget:
         The distance is to the scan points of that class only: the garment is what the scanner saw of it. A
         share `elsewhere` of the samples lies just off the scan's other points (skin, other garments) within
         `reach` of the class's bounds: there the garment is known to be absent, which is what stops a tank
-        top from growing sleeves over bare arms."""
+        top from growing sleeves over bare arms. Below pants and skirts that region reaches down to the
+        soles, and beside upper garments out to the hands: nothing else tells a pair of shorts from
+        trousers, or a T-shirt from a long-sleeved top, whose legs or sleeves the bare skin does not touch."""
         index = self.class_points(cls)
         if len(index) == 0:
             return np.zeros((0, 3)), np.zeros(0)
         scale = D_MAX[cls] / 0.1
         lo, hi = self.points[index].min(0) - reach * scale, self.points[index].max(0) + reach * scale
+        if cls in LEG_CLASSES:
+            lo[1] = self.points[:, 1].min()
+        if cls in ARM_CLASSES:
+            lo[[0, 2]], hi[[0, 2]] = self.points[:, [0, 2]].min(0), self.points[:, [0, 2]].max(0)
         others = np.nonzero((self.labels != LABELS[cls]) & np.all((self.points > lo) & (self.points < hi), axis=1))[0]
         n_else = int(round(count * elsewhere)) if len(others) else 0
         base = np.concatenate([self.points[index[rng.integers(0, len(index), count - n_else)]],
