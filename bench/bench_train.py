@@ -36,6 +36,12 @@ TARGET_HOURS = 4.0
 RESULT_PATH = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results", "train.json")
 
 
+def recipe_fields(recipe: TrainingRecipe) -> dict:
+    """What a row's times were multiplied out from: a row with other values timed another recipe."""
+    return {"data_garments": recipe.data.garments, "iterations": recipe.train.iterations,
+            "points_per_garment": recipe.train.points_per_garment, "recipe_bf16": recipe.train.bf16}
+
+
 def earlier_classes() -> dict:
     """The classes of the last run that it timed on this kind of machine (times from others do not add up)
     with the recipe as it stands."""
@@ -43,13 +49,12 @@ def earlier_classes() -> dict:
         return {}
     with open(RESULT_PATH) as handle:
         earlier = json.load(handle)
-    if any(earlier.get("machine", {}).get(k) != machine()[k] for k in ("cpu_model", "cpu_count", "threads", "bf16_hardware")):
+    here = machine()
+    if any(earlier.get("machine", {}).get(k) != here[k] for k in ("cpu_model", "cpu_count", "threads", "bf16_hardware")):
         return {}
     kept = {}
     for cls, entry in earlier.get("classes", {}).items():
-        recipe = load_toml(recipe_path(f"train-{cls}.toml"), TrainingRecipe)
-        now = {"data_garments": recipe.data.garments, "iterations": recipe.train.iterations,
-               "points_per_garment": recipe.train.points_per_garment, "recipe_bf16": recipe.train.bf16}
+        now = recipe_fields(load_toml(recipe_path(f"train-{cls}.toml"), TrainingRecipe))
         if all(entry.get(k) == v for k, v in now.items()):
             kept[cls] = entry
     return kept
@@ -94,10 +99,8 @@ def main():
         recipe_h = data_h + as_recipe["median_s"] * recipe.train.iterations / 3600
         float32_h = data_h + float32["median_s"] * recipe.train.iterations / 3600
         result["classes"][cls] = {
-            "data_garments": recipe.data.garments, "data_s_per_garment": per_garment, "data_hours": data_h,
-            "iterations": recipe.train.iterations, "points_per_garment": recipe.train.points_per_garment,
-            "recipe_bf16": recipe.train.bf16, "step_recipe": as_recipe, "step_float32": float32,
-            "hours_recipe": recipe_h, "hours_float32": float32_h,
+            **recipe_fields(recipe), "data_s_per_garment": per_garment, "data_hours": data_h,
+            "step_recipe": as_recipe, "step_float32": float32, "hours_recipe": recipe_h, "hours_float32": float32_h,
         }
         print(f"{cls:6} {data_h:7.2f} {recipe.train.iterations:6d} {recipe.train.points_per_garment:6d} "
               f"{as_recipe['median_s']:11.3f} {float32['median_s']:12.3f} {recipe_h:8.2f} {float32_h:9.2f}", flush=True)

@@ -127,10 +127,7 @@ def test_training_bench_keeps_only_earlier_classes_timed_here_with_the_recipe_as
 
     def row(cls, **changed):
         recipe = load_toml(recipe_path(f"train-{cls}.toml"), TrainingRecipe)
-        entry = {"data_garments": recipe.data.garments, "iterations": recipe.train.iterations,
-                 "points_per_garment": recipe.train.points_per_garment, "recipe_bf16": recipe.train.bf16,
-                 "hours_recipe": 1.0, "hours_float32": 1.0}
-        return {**entry, **changed}
+        return {**bench_train.recipe_fields(recipe), "hours_recipe": 1.0, "hours_float32": 1.0, **changed}
 
     earlier = {"machine": bench_train.machine(), "classes": {"pants": row("pants"), "skirt": row("skirt", points_per_garment=1)}}
     path = tmp_path / "train.json"
