@@ -1,6 +1,8 @@
 """Entry point: `smplicit-fit COMMAND ...`; `smplicit-fit SCAN --out DIR` is short for `smplicit-fit fit SCAN ...`."""
 import argparse
+import contextlib
 import importlib
+import signal
 import sys
 
 from smplicit_fit.errors import InputError
@@ -17,6 +19,29 @@ COMMANDS = {
     "wardrobe": ("cli.wardrobe_cmd", "synthesize procedural garments and labelled scans"),
     "body": ("cli.body_cmd", "write the body model alone (shape, pose, preview)"),
 }
+
+
+class Terminated(BaseException):
+    """SIGTERM (a `timeout`, a job scheduler) as an exception, so that staged outputs are removed on the way
+    out as they are on Ctrl-C; the default action would end the process with the hidden folder left behind."""
+
+
+def _raise_terminated(signum, frame):
+    raise Terminated()
+
+
+@contextlib.contextmanager
+def _sigterm_raises():
+    """SIGTERM raises Terminated inside the block; the previous handler after (main() may run in a test)."""
+    try:
+        previous = signal.signal(signal.SIGTERM, _raise_terminated)
+    except ValueError:  # not the main thread: signals cannot be handled here
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 def _common(parser):
@@ -47,6 +72,12 @@ def _normalise_argv(argv):
     return argv
 
 
+def _what_was_kept(command: str) -> str:
+    if command == "train":  # its --out is a work folder that keeps checkpoints by design
+        return "the same command resumes from the last checkpoint in --out"
+    return "nothing was written"
+
+
 def main(argv=None) -> int:
     argv = _normalise_argv(list(sys.argv[1:] if argv is None else argv))
     parser = build_parser()
@@ -59,13 +90,17 @@ def main(argv=None) -> int:
         print(f"smplicit-fit {args.command}: not built yet in this version", file=sys.stderr)
         return 2
     try:
-        return int(importlib.import_module(module).run(args) or 0)
+        with _sigterm_raises():
+            return int(importlib.import_module(module).run(args) or 0)
     except InputError as error:
         print(f"smplicit-fit {args.command}: error: {error}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
-        print(f"smplicit-fit {args.command}: interrupted; nothing was written", file=sys.stderr)
+        print(f"smplicit-fit {args.command}: interrupted; {_what_was_kept(args.command)}", file=sys.stderr)
         return 130
+    except Terminated:
+        print(f"smplicit-fit {args.command}: terminated; {_what_was_kept(args.command)}", file=sys.stderr)
+        return 143
 
 
 if __name__ == "__main__":

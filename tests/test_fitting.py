@@ -2,8 +2,10 @@
 import dataclasses
 import json
 import os
+import signal
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -119,6 +121,23 @@ def test_awkward_scans_still_fit(scan_folder, tmp_path):
     assert "millimetres" in notes and "+z" in notes and "hair: only" in notes and "not fitted" in notes
     assert outfit.body_vertices[:, 2].max() - outfit.body_vertices[:, 2].min() > 1200  # in the file's mm, z up
     assert {g.cls for g in outfit.garments} <= {"upper", "pants"}
+
+
+def test_cli_fit_stopped_by_sigterm_removes_its_hidden_folder(scan_folder, tmp_path):
+    """`timeout` and job schedulers stop a run with SIGTERM: the staged folder goes, as on Ctrl-C."""
+    runs = tmp_path / "runs"
+    process = subprocess.Popen([sys.executable, "-m", "cli.main", str(scan_folder / "scan.ply"), "--out", str(runs / "outfit"),
+                                "--recipe", TINY, "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 300
+    while not list(runs.glob(".outfit.partial-*")):
+        assert process.poll() is None, process.communicate()[1]
+        assert time.monotonic() < deadline, "the fit never staged its output"
+        time.sleep(0.02)
+    process.send_signal(signal.SIGTERM)
+    _, stderr = process.communicate(timeout=120)
+    assert process.returncode == 143, stderr
+    assert "terminated; nothing was written" in stderr and "Traceback" not in stderr
+    assert list(runs.iterdir()) == []
 
 
 def test_cli_fit_writes_an_outfit(scan_folder, tmp_path):
