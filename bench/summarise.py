@@ -48,11 +48,18 @@ def main():
                   f"{fmt(wardrobe.get('scan_s_median'))} s.", ""]
     extract = load("extract")
     if extract:
-        lines += ["## Mesh extraction at 256³ (`bench/bench_extract.py`)", "", "| class | coarse-to-fine | evaluations | dense grid |",
-                  "|---|---|---|---|"]
+        lines += ["## Mesh extraction at 256³ (`bench/bench_extract.py`)", "",
+                  "| class | coarse-to-fine | evaluations | without the children's test | dense grid |", "|---|---|---|---|---|"]
         for cls, e in extract["classes"].items():
             dense = f"{e['dense_s']:.1f} s ({e['speedup']:.0f}× slower)" if "dense_s" in e else ""
-            lines.append(f"| {cls} | {e['median_s']:.2f} s | {e['evaluations']} | {dense} |")
+            without = ""
+            if "without_child_test_s" in e and e.get("child_lipschitz") is not None:
+                same = "same mesh" if e["same_mesh_without_child_test"] else "a different mesh"
+                without = f"{e['without_child_test_s']:.2f} s, {e['without_child_test_evaluations']} ({same})"
+            elif "without_child_test_s" in e:
+                without = f"not used (field clipped at {e['clip_mm']:.0f} mm)"
+            host = f" (host took {100 * e['stolen_share']:.0f} % of the CPU)" if (e.get("stolen_share") or 0) >= 0.05 else ""
+            lines.append(f"| {cls} | {e['median_s']:.2f} s{host} | {e['evaluations']} | {without} | {dense} |")
         lines += ["", f"Target ≤ 2 s a garment; measured on {describe(extract.get('machine'))}.", ""]
     model = load("garment_model")
     if model:

@@ -5,7 +5,7 @@ import trimesh
 
 from smplicit_fit.garment_classes import CLASSES
 from smplicit_fit.garments import extract
-from smplicit_fit.garments.generate import garment_mesh, mirror_x, pose_mesh
+from smplicit_fit.garments.generate import extraction_settings, garment_mesh, mirror_x, pose_mesh
 from smplicit_fit.garments.model import GarmentModel, LatentSpace, load_garment_model, shipped_model_path
 from smplicit_fit.garments.network import CutEncoder, GarmentDecoder
 from smplicit_fit.wardrobe.mesh_ops import euler_characteristic, shell_genus
@@ -161,6 +161,32 @@ def test_a_clipped_field_is_searched_coarse_to_fine(resolution):
     assert np.array_equal(plain.faces, clipped.faces) and np.array_equal(plain.vertices, clipped.vertices)
     assert clipped.evaluations < 0.4 * plain.evaluations
     assert euler_characteristic(clipped.vertices, clipped.faces) == 4
+
+
+@pytest.mark.parametrize("resolution", [128, 192])
+def test_testing_children_before_their_corners_saves_evaluations_and_keeps_the_shell(resolution):
+    """On a true distance the children's test drops only cells the shell cannot reach, even with the field's
+    own slope (1) as the bound, where a child's reach that is too short would cut holes."""
+    radius, threshold = 0.25, 0.006
+
+    def field(p):
+        return np.abs(np.linalg.norm(p, axis=1) - radius)
+
+    box = ([-0.3] * 3, [0.3] * 3)
+    plain = extract.extract_mesh(field, *box, threshold, resolution=resolution, smooth_iterations=0)
+    for slope, share in ((1.0, 0.65), (extract.CHILD_LIPSCHITZ, 0.85)):  # measured: 0.55-0.59 and 0.78-0.80
+        tested = extract.extract_mesh(field, *box, threshold, resolution=resolution, smooth_iterations=0,
+                                      child_lipschitz=slope)
+        assert np.array_equal(plain.faces, tested.faces)
+        assert np.allclose(plain.vertices, tested.vertices, atol=1e-9)
+        assert tested.evaluations < share * plain.evaluations
+
+
+def test_garments_extract_with_the_childrens_test_and_shoes_without_it():
+    """The shoe field is steeper than a distance near its surface: the test would cut holes in it."""
+    upper, shoes = load_garment_model("upper"), load_garment_model("shoes")
+    assert extraction_settings(upper, [0, 0, 0], [1, 1, 1], 256)["child_lipschitz"] == extract.CHILD_LIPSCHITZ
+    assert extraction_settings(shoes, [0, 0, 0], [1, 1, 1], 256)["child_lipschitz"] is None
 
 
 @pytest.mark.parametrize("resolution", [96, 160, 192])

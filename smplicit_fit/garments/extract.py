@@ -3,7 +3,8 @@
 Only cells that can hold the iso-surface are refined: every point of a cell of size v lies within
 v * sqrt(3) / 2 of one of its corners, so where the smallest corner value exceeds t_d + L v sqrt(3) / 2
 the field cannot reach t_d inside (distance fields change at most 1 per metre, L = 1; the learned one is
-given some slack). So a 256^3-effective grid costs a few hundred thousand evaluations. They go to the network
+given some slack). Each child of a kept cell is tested the same way against its parent's eight corners before
+its own are evaluated. So a 256^3-effective grid costs a few hundred thousand evaluations. They go to the network
 in chunks of 8192 points, whose activations stay in cache (pants at 256^3: 1.3 s against 2.1 s in chunks of
 131072 on 2 cores).
 Marching cubes of an unsigned field at t_d > 0 gives a thin closed shell around the garment (paper Sec. 3.4).
@@ -15,6 +16,14 @@ import trimesh
 from skimage import measure
 
 CORNERS = np.array([[i, j, k] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
+# Farthest distance, in child-cell sizes, from parent corner c to child o of a cell halved along each axis:
+# one along an axis where they agree, two where they differ.
+CHILD_REACH = np.sqrt((((CORNERS[:, None, :] != CORNERS[None, :, :]) + 1) ** 2).sum(-1))
+# The children's test with slope 1.5 leaves 0.76 of the evaluations, and every prototype of upper, pants,
+# skirt and hair came out as without it at 192^3 and 256^3 (the same faces, vertices within 1e-7 m). With
+# 1.2, the cells' own slope, it leaves 0.62 but the learned field is steeper than that in places: the tank's
+# 256^3 shell lost corners of cells it crosses, and 33 of its vertices moved by up to 2 mm.
+CHILD_LIPSCHITZ = 1.5
 
 
 @dataclass
@@ -49,7 +58,7 @@ def _near_flagged(cells: np.ndarray, flagged: np.ndarray, reach: int = 2) -> np.
 
 
 def extract_mesh(field, lo, hi, threshold, resolution=256, lipschitz=1.2, chunk=8192,
-                 smooth_iterations=3, keep_fraction=0.1, clip=None) -> ExtractedMesh:
+                 smooth_iterations=3, keep_fraction=0.1, clip=None, child_lipschitz=None) -> ExtractedMesh:
     """Iso-surface at `threshold` of `field` (points (N, 3) float32 numpy -> distances (N,)) in box [lo, hi].
 
     `resolution` cells span the box's longest side (cubic cells); the search starts on a grid of 12-23
@@ -61,6 +70,11 @@ def extract_mesh(field, lo, hi, threshold, resolution=256, lipschitz=1.2, chunk=
     cell is kept only when a cell within two of it has a corner below 0.9 clip: a surface reaches a cell
     through neighbours that it passes near corners of. Two, not one: the learned shoe field rises twice as
     fast as a distance near its surface, and with one neighbour a few cells of a 192^3 shoe were lost.
+
+    child_lipschitz: also test each child of a kept cell before evaluating its corners. A child holds one
+    of its parent's corners and lies one or two child cells from each of the others along each axis, so the
+    parent's eight values bound it more tightly than they bound the parent (None: children are not tested).
+    See `CHILD_LIPSCHITZ`.
     """
     lo = np.asarray(lo, np.float64)
     hi = np.asarray(hi, np.float64)
@@ -97,7 +111,13 @@ def extract_mesh(field, lo, hi, threshold, resolution=256, lipschitz=1.2, chunk=
             active &= _near_flagged(cells, smallest < 0.9 * clip)
         cells = cells[active]
         if level < levels:
-            cells = (cells[:, None, :] * 2 + CORNERS[None]).reshape(-1, 3)
+            children = cells[:, None, :] * 2 + CORNERS[None]  # (M, 8, 3); child o holds parent corner o
+            if child_lipschitz is not None:
+                # A child can reach t_d only if every parent corner c allows it: f >= f(c) - L |c - q| over
+                # the child, whose farthest point from c is CHILD_REACH[o, c] child cells away.
+                reach_children = child_lipschitz * (step // 2) * voxel * CHILD_REACH[None]
+                children = children[(corner_values[active][:, None, :] - reach_children).max(-1) < threshold]
+            cells = children.reshape(-1, 3)
             cells = cells[np.all(cells < final_shape, axis=1)]
     if len(cells) == 0:
         return ExtractedMesh(np.zeros((0, 3)), np.zeros((0, 3), np.int64), evaluations, voxel, 0)

@@ -6,7 +6,7 @@ import torch
 from torch.nn.utils import parametrize
 
 from ..body import skinning
-from .extract import extract_mesh
+from .extract import CHILD_LIPSCHITZ, extract_mesh
 from .model import GarmentModel
 from .precision import network_precision
 
@@ -64,18 +64,32 @@ def mirror_x(vertices: np.ndarray, faces: np.ndarray):
     return vertices * np.array([-1.0, 1.0, 1.0]), faces[:, ::-1].copy()
 
 
+STEEP_CLIP = 0.05  # metres: fields clipped closer to their surface than this skip the children's test
+
+
+def extraction_settings(model: GarmentModel, lo, hi, resolution: int) -> dict:
+    """`extract_mesh` keywords for a garment: the shell's level, the clip, the children's test.
+
+    The shell is extracted at max(t_d, 0.8 voxel), so that grid samples always fall inside it and it has no
+    holes at coarse resolutions. The shoe field, trained only within its 1 cm clip, rises up to twice as fast
+    as a distance near its surface: the children's test dropped cells holding its surface at 192^3 (faces
+    lost), and with a slope it keeps (2) the test costs more evaluations than it saves."""
+    level = max(model.threshold, 0.8 * float((np.asarray(hi) - np.asarray(lo)).max()) / resolution)
+    return {"threshold": level, "resolution": resolution, "clip": model.d_max,
+            "child_lipschitz": CHILD_LIPSCHITZ if model.d_max >= STEEP_CLIP else None}
+
+
 def garment_mesh(model: GarmentModel, body, shape: torch.Tensor, z, resolution: int = 256, bf16: bool | None = None,
                  tighten: bool = True) -> GarmentMesh:
     """The canonical garment mesh for code z on the shaped body; shoes come as a left and a mirrored right.
 
-    The shell is extracted at max(t_d, 0.8 voxel), so that grid samples always fall inside it and it has no
-    holes at coarse resolutions; tighten then moves its vertices onto the t_d / 3 level (`tighten_shell`),
-    close to the garment."""
+    Extracted as `extraction_settings` says; tighten then moves the shell's vertices onto the t_d / 3 level
+    (`tighten_shell`), close to the garment."""
     lo, hi = model.box(body, shape)
-    level = max(model.threshold, 0.8 * float((hi - lo).max()) / resolution)
+    settings = extraction_settings(model, lo, hi, resolution)
+    level = settings["threshold"]
     with parametrize.cached():  # the weight-normalised weights, computed once for all evaluations
-        extracted = extract_mesh(udf_function(model, body, shape, z, bf16), lo, hi, level, resolution=resolution,
-                                 clip=model.d_max)
+        extracted = extract_mesh(udf_function(model, body, shape, z, bf16), lo, hi, **settings)
         vertices, faces = extracted.vertices, extracted.faces
         if tighten and len(vertices):
             vertices = tighten_shell(model, body, shape, z, vertices, model.threshold / 3, max_step=0.5 * level, bf16=bf16)
