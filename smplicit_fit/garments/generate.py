@@ -72,8 +72,8 @@ def extraction_settings(model: GarmentModel, lo, hi, resolution: int) -> dict:
 
     The shell is extracted at max(t_d, 0.8 voxel), so that grid samples always fall inside it and it has no
     holes at coarse resolutions. The shoe field, trained only within its 1 cm clip, rises up to twice as fast
-    as a distance near its surface: the children's test dropped cells holding its surface at 192^3 (faces
-    lost), and with a slope it keeps (2) the test costs more evaluations than it saves."""
+    as a distance near its surface: with slope 1.2 the children's test dropped cells holding its surface at
+    192^3 (faces lost); with 2 it dropped none and saved nothing."""
     level = max(model.threshold, 0.8 * float((np.asarray(hi) - np.asarray(lo)).max()) / resolution)
     return {"threshold": level, "resolution": resolution, "clip": model.d_max,
             "child_lipschitz": CHILD_LIPSCHITZ if model.d_max >= STEEP_CLIP else None}
