@@ -54,6 +54,11 @@ def test_skin_term_pulls_the_body_onto_the_scan(anny_body):
     assert float(after.detach()) < 0.8 * float(before.detach())
 
 
+def _labelled_target(points, labels):
+    """A labelled scan target whose normals do not matter to the test (all +z)."""
+    return ScanTarget(points, np.tile([0.0, 0.0, 1.0], (len(points), 1)), labels, cKDTree(points))
+
+
 def test_free_space_below_shorts_reaches_down_to_the_soles():
     """Two bare legs under a pair of shorts: the pants' free-space samples must reach the shins and the
     feet (distance d_max there), or nothing tells the fit that the garment's legs stop at the thighs. An
@@ -67,7 +72,7 @@ def test_free_space_below_shorts_reaches_down_to_the_soles():
     labels = np.zeros(len(points), np.uint8)
     labels[: len(legs)][legs[:, 1] > -0.25] = LABELS["pants"]
     labels[len(legs) :][torso[:, 1] > 0.1] = LABELS["upper"]
-    target = ScanTarget(points, np.tile([0.0, 0.0, 1.0], (len(points), 1)), labels, cKDTree(points))
+    target = _labelled_target(points, labels)
 
     samples, distance = target.free_space_samples("pants", 3000, rng)
     shins = samples[:, 1] < -0.5
@@ -89,7 +94,7 @@ def test_free_space_beside_short_sleeves_reaches_out_to_the_hands():
     labels = np.zeros(len(points), np.uint8)
     labels[: len(arms)][np.abs(arms[:, 0]) < 0.3] = LABELS["upper"]
     labels[len(arms) :] = LABELS["upper"]
-    target = ScanTarget(points, np.tile([0.0, 0.0, 1.0], (len(points), 1)), labels, cKDTree(points))
+    target = _labelled_target(points, labels)
 
     samples, distance = target.free_space_samples("upper", 3000, rng)
     forearms = np.abs(samples[:, 0]) > 0.55
