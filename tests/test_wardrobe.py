@@ -127,6 +127,25 @@ def test_boundary_samples_gather_at_the_open_edge():
     assert np.allclose(distance, MeshDistance(garment.vertices, keep).unsigned(points).clip(max=0.1))
 
 
+def test_boundary_edges_and_euler_characteristic_agree_with_trimesh():
+    import trimesh
+
+    from smplicit_fit.wardrobe.mesh_ops import boundary_edges, boundary_loops, euler_characteristic
+
+    sphere = trimesh.creation.icosphere(subdivisions=3, radius=0.1)
+    centres = sphere.vertices[sphere.faces].mean(1)
+    band = sphere.faces[np.abs(centres[:, 1]) < 0.05]  # a sphere's belt: open at the top and bottom
+    edges = np.sort(trimesh.geometry.faces_to_edges(band), axis=1)
+    expected = edges[trimesh.grouping.group_rows(edges, require_count=1)]
+    expected = expected[np.lexsort((expected[:, 1], expected[:, 0]))]
+    assert np.array_equal(boundary_edges(band), expected) and len(expected) > 20
+    assert len(boundary_loops(band)) == 2
+    belt = trimesh.Trimesh(sphere.vertices, band, process=False)
+    belt.remove_unreferenced_vertices()
+    assert euler_characteristic(sphere.vertices, band) == belt.euler_number == 0  # an annulus
+    assert euler_characteristic(sphere.vertices, sphere.faces) == 2
+
+
 def test_generation_is_deterministic(tmp_path):
     runs = []
     for k, jobs in enumerate((1, 2)):

@@ -80,10 +80,22 @@ def largest_component(vertices, faces):
     return compact(vertices, faces[labels == biggest])
 
 
+def _unique_edges(faces):
+    """Sorted distinct (E, 2) edges (lower vertex first) and how many faces use each.
+
+    Each edge is one int64 key (low * n + high), which sorts in the same order as the pairs: the same
+    result as np.unique(..., axis=0), which sorts rows as opaque records and took a quarter of the time of
+    making a wardrobe garment."""
+    faces = np.asarray(faces, dtype=np.int64)
+    edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
+    n = int(faces.max()) + 1 if len(faces) else 1
+    keys, counts = np.unique(edges[:, 0] * n + edges[:, 1], return_counts=True)
+    return np.stack([keys // n, keys % n], axis=1), counts
+
+
 def boundary_edges(faces) -> np.ndarray:
     """(E, 2) vertex pairs of the edges used by one face only."""
-    edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
-    unique, counts = np.unique(edges, axis=0, return_counts=True)
+    unique, counts = _unique_edges(faces)
     return unique[counts == 1]
 
 
@@ -97,7 +109,7 @@ def boundary_loops(faces) -> list:
 
 
 def euler_characteristic(vertices, faces) -> int:
-    edges = np.unique(np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1), axis=0)
+    edges, _ = _unique_edges(faces)
     return int(len(np.unique(faces)) - len(edges) + len(faces))
 
 
