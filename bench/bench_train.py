@@ -1,9 +1,11 @@
 """Training cost of the shipped recipes on this machine: what `make weights` would take, class by class.
 
 Target (2 cores): a few hours for all five classes together, data included. A full retrain takes hours,
-so this measures its two parts and multiplies them out: the wardrobe's rate on a small sample of each
-recipe's data (the same settings, fewer garments), and the median time of a training step built from the
-recipe (a step's cost depends on its batch, points and network, not on how many garments the set holds).
+so this measures its two parts and multiplies them out: the wardrobe's rate on two small samples of each
+recipe's data (the same settings, fewer garments: their difference is the rate, the rest the workers'
+start, paid once), and the median time of a training step built from the
+recipe (a step's cost depends on its batch, points and network, not on how many garments the set holds,
+except for recipes that standardise z_cut over the set: their encoder sees every image at each step).
 Recipes that ask for bfloat16 autocast are also timed in float32: without bfloat16 hardware the autocast
 is emulated and costs more than it saves.
 Without bfloat16 hardware a step under the emulated autocast takes 14x the float32 one (26 s against
@@ -60,18 +62,37 @@ def earlier_classes() -> dict:
     return kept
 
 
-def data_seconds_per_garment(recipe: TrainingRecipe, folder: str, garments: int) -> float:
+def data_seconds(recipe: TrainingRecipe, folder: str, garments: int) -> float:
     sample = copy.deepcopy(recipe)
     sample.data.garments = garments
     start = time.perf_counter()
     make_training_garments(sample, folder)
-    return (time.perf_counter() - start) / garments
+    return time.perf_counter() - start
+
+
+def data_cost(recipe: TrainingRecipe, folder: str, garments: int) -> dict:
+    """Seconds per garment and the workers' start, from samples of `garments` and three times as many.
+
+    A run pays its worker processes' start (torch, the body model) once; in a sample of 16 garments it was
+    a third of the time (skirt: 1.9 s a garment against 1.24 s over the 240 of a real run)."""
+    small = data_seconds(recipe, folder, garments)
+    with tempfile.TemporaryDirectory() as larger:
+        large = data_seconds(recipe, larger, 3 * garments)
+    per_garment = max(large - small, 0.0) / (2 * garments)
+    return {"data_s_per_garment": per_garment, "data_start_s": max(small - per_garment * garments, 0.0),
+            "data_sample_s": [small, large]}
 
 
 def step_seconds(recipe: TrainingRecipe, folder: str, steps: int, bf16: bool) -> dict:
     recipe = copy.deepcopy(recipe)
     recipe.train.bf16 = bf16
     trainer = build_trainer(recipe, folder, seed=0)
+    if recipe.train.cut_norm:
+        # The encoder standardises its codes over every training image, so each step encodes the whole set:
+        # time it on as many images as the recipe makes (hair: 0.83 s a step over its 160, 0.42-0.56 s over 16).
+        occlusion = trainer.data.occlusion
+        copies = -(-recipe.data.garments // len(occlusion))
+        trainer.data.occlusion = occlusion.repeat(copies, 1, 1, 1)[: recipe.data.garments]
     with StolenShare() as stolen:  # the two warm-up steps allocate and warm the caches
         timing = median_time(trainer.step, repeats=steps, warmup=2)
     return {**timing, "stolen_share": stolen.share}
@@ -80,7 +101,7 @@ def step_seconds(recipe: TrainingRecipe, folder: str, steps: int, bf16: bool) ->
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--classes", default="upper,pants,skirt,shoes,hair")
-    parser.add_argument("--garments", type=int, default=16, help="garments made to time the data (per class)")
+    parser.add_argument("--garments", type=int, default=16, help="garments made to time the data (per class; then 3x as many)")
     parser.add_argument("--steps", type=int, default=6, help="timed training steps per precision")
     args = parser.parse_args()
     result = {"target_hours": TARGET_HOURS, "garments_timed": args.garments, "classes": earlier_classes()}
@@ -92,14 +113,14 @@ def main():
             parser.error(f"--garments {args.garments}: {cls}'s steps draw {recipe.train.batch_garments} garments; make at least that many")
         torch.set_num_threads(recipe.train.threads)
         with tempfile.TemporaryDirectory() as folder:
-            per_garment = data_seconds_per_garment(recipe, folder, args.garments)
+            data = data_cost(recipe, folder, args.garments)
             as_recipe = step_seconds(recipe, folder, args.steps, recipe.train.bf16)
             float32 = step_seconds(recipe, folder, args.steps, False) if recipe.train.bf16 else as_recipe
-        data_h = per_garment * recipe.data.garments / 3600
+        data_h = (data["data_start_s"] + data["data_s_per_garment"] * recipe.data.garments) / 3600
         recipe_h = data_h + as_recipe["median_s"] * recipe.train.iterations / 3600
         float32_h = data_h + float32["median_s"] * recipe.train.iterations / 3600
         result["classes"][cls] = {
-            **recipe_fields(recipe), "data_s_per_garment": per_garment, "data_hours": data_h,
+            **recipe_fields(recipe), **data, "data_hours": data_h,
             "step_recipe": as_recipe, "step_float32": float32, "hours_recipe": recipe_h, "hours_float32": float32_h,
         }
         print(f"{cls:6} {data_h:7.2f} {recipe.train.iterations:6d} {recipe.train.points_per_garment:6d} "

@@ -88,7 +88,9 @@ def main():
     training = load("train")
     if training:
         lines += ["## Training cost (`bench/bench_train.py`)", "",
-                  "A step's median time and the wardrobe's rate, each multiplied out to the recipe's iterations and garments.", "",
+                  "A step's median time and the wardrobe's rate, each multiplied out to the recipe's iterations and garments "
+                  f"(data: the workers' start once, then the rate between a sample of {training['garments_timed']} garments "
+                  f"and one of {3 * training['garments_timed']}).", "",
                   "| class | iterations × points | step (as the recipe) | step (float32) | data | total (as the recipe) | total (float32) |",
                   "|---|---|---|---|---|---|---|"]
         for cls, e in training["classes"].items():
