@@ -6,7 +6,7 @@ the field cannot reach t_d inside (distance fields change at most 1 per metre, L
 given some slack). Each child of a kept cell is tested the same way against its parent's eight corners before
 its own are evaluated. So a 256^3-effective grid costs a few hundred thousand evaluations. They go to the network
 in chunks of 8192 points, whose activations stay in cache (pants at 256^3: 1.3 s against 2.1 s in chunks of
-131072 on 2 cores).
+131072 on an earlier 2-core machine; 4.2 s against 4.7 s, medians of 3, on a 2-core 2.0 GHz Xeon).
 Marching cubes of an unsigned field at t_d > 0 gives a thin closed shell around the garment (paper Sec. 3.4).
 """
 from dataclasses import dataclass
