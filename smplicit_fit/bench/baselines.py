@@ -10,11 +10,7 @@ import torch
 from scipy.spatial import cKDTree
 
 from ..fitting.losses import geman_mcclure, vertex_normals
-
-
-def laplacian_pairs(faces: np.ndarray) -> np.ndarray:
-    edges = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
-    return np.unique(np.sort(edges, axis=1), axis=0)
+from ..wardrobe.mesh_ops import unique_edges
 
 
 def fit_offsets(body_vertices: np.ndarray, faces: np.ndarray, scan_points: np.ndarray, iterations: int = 150,
@@ -24,7 +20,7 @@ def fit_offsets(body_vertices: np.ndarray, faces: np.ndarray, scan_points: np.nd
     vertices = torch.as_tensor(body_vertices, dtype=torch.float32)
     faces_t = torch.as_tensor(faces, dtype=torch.long)
     normals = vertex_normals(vertices, faces_t).detach()
-    edges = torch.as_tensor(laplacian_pairs(faces))
+    edges = torch.as_tensor(unique_edges(faces)[0])
     offsets = torch.zeros(len(vertices), requires_grad=True)
     scan_tree = cKDTree(scan_points)
     scan = torch.as_tensor(scan_points, dtype=torch.float32)

@@ -80,14 +80,14 @@ def largest_component(vertices, faces):
     return compact(vertices, faces[labels == biggest])
 
 
-def _unique_edges(faces):
+def unique_edges(faces):
     """Sorted distinct (E, 2) edges (lower vertex first) and how many faces use each.
 
     Each edge is one int64 key (low * n + high), which sorts in the same order as the pairs: the same
     result as np.unique(..., axis=0), which sorts rows as opaque records and took a quarter of the time of
     making a wardrobe garment."""
     faces = np.asarray(faces, dtype=np.int64)
-    edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
+    edges = np.sort(trimesh.geometry.faces_to_edges(faces), axis=1)
     n = int(faces.max()) + 1 if len(faces) else 1
     keys, counts = np.unique(edges[:, 0] * n + edges[:, 1], return_counts=True)
     return np.stack([keys // n, keys % n], axis=1), counts
@@ -95,7 +95,7 @@ def _unique_edges(faces):
 
 def boundary_edges(faces) -> np.ndarray:
     """(E, 2) vertex pairs of the edges used by one face only."""
-    unique, counts = _unique_edges(faces)
+    unique, counts = unique_edges(faces)
     return unique[counts == 1]
 
 
@@ -109,7 +109,7 @@ def boundary_loops(faces) -> list:
 
 
 def euler_characteristic(vertices, faces) -> int:
-    edges, _ = _unique_edges(faces)
+    edges, _ = unique_edges(faces)
     return int(len(np.unique(faces)) - len(edges) + len(faces))
 
 
