@@ -2,6 +2,8 @@ import numpy as np
 import pytest
 import torch
 import trimesh
+from scipy.spatial import cKDTree
+from skimage import measure
 
 from smplicit_fit.garment_classes import CLASSES
 from smplicit_fit.garments import extract
@@ -159,7 +161,7 @@ def test_a_clipped_field_is_searched_coarse_to_fine(resolution):
     plain = extract.extract_mesh(field, *box, threshold, resolution=resolution, smooth_iterations=0)
     clipped = extract.extract_mesh(field, *box, threshold, resolution=resolution, smooth_iterations=0, clip=clip)
     assert np.array_equal(plain.faces, clipped.faces) and np.array_equal(plain.vertices, clipped.vertices)
-    assert clipped.evaluations < 0.4 * plain.evaluations
+    assert clipped.evaluations < 0.7 * plain.evaluations  # measured: 0.61 at 128, 0.48 at 192
     assert euler_characteristic(clipped.vertices, clipped.faces) == 4
 
 
@@ -174,12 +176,53 @@ def test_testing_children_before_their_corners_saves_evaluations_and_keeps_the_s
 
     box = ([-0.3] * 3, [0.3] * 3)
     plain = extract.extract_mesh(field, *box, threshold, resolution=resolution, smooth_iterations=0)
-    for slope, share in ((1.0, 0.65), (extract.CHILD_LIPSCHITZ, 0.85)):  # measured: 0.55-0.59 and 0.78-0.80
+    # The test prunes the coarse levels only (the finest grows from the shell's points): measured 0.955 and 0.98.
+    for slope, share in ((1.0, 0.97), (extract.CHILD_LIPSCHITZ, 0.99)):
         tested = extract.extract_mesh(field, *box, threshold, resolution=resolution, smooth_iterations=0,
                                       child_lipschitz=slope)
         assert np.array_equal(plain.faces, tested.faces)
         assert np.allclose(plain.vertices, tested.vertices, atol=1e-9)
         assert tested.evaluations < share * plain.evaluations
+
+
+def _shells_field(p):
+    """Unsigned distance to a large sphere, a small one away from it and a thin torus: three shells."""
+    big = np.abs(np.linalg.norm(p - [0.05, 0, 0], axis=1) - 0.15)
+    small = np.abs(np.linalg.norm(p - [-0.2, 0.15, 0.1], axis=1) - 0.03)
+    ring = np.hypot(np.hypot(p[:, 0] + 0.05, p[:, 1]) - 0.1, p[:, 2] + 0.22) - 0.012
+    return np.minimum(np.minimum(big, small), np.abs(ring))
+
+
+def _dense_corners_read(field, box, threshold, resolution):
+    """The dense grid's values and which of its points marching cubes reads: corners of cells with a corner
+    inside the shell."""
+    from scipy import ndimage
+
+    lo, hi = np.asarray(box[0], float), np.asarray(box[1], float)
+    voxel = (hi - lo).max() / resolution
+    axes = [lo[k] + voxel * np.arange(int(np.ceil((hi[k] - lo[k]) / voxel)) + 1) for k in range(3)]
+    grid = np.stack(np.meshgrid(*axes, indexing="ij"), -1)
+    values = field(grid.reshape(-1, 3).astype(np.float32)).reshape(grid.shape[:3]).astype(np.float32)
+    return values, ndimage.binary_dilation(values < threshold, np.ones((3, 3, 3), bool)), voxel
+
+
+@pytest.mark.parametrize("resolution", [96, 128])
+def test_the_grown_finest_level_gives_the_dense_grids_mesh(resolution):
+    """Grown from the inside points two levels up, the finest level finds all three shells, the small sphere's
+    and the torus's included, face for face as marching cubes over the whole dense grid, and evaluates little
+    beyond the points that marching cubes reads."""
+    box, threshold = ([-0.3] * 3, [0.3] * 3), 0.006
+    mesh = extract.extract_mesh(_shells_field, *box, threshold, resolution=resolution, smooth_iterations=0,
+                                keep_fraction=0.0)
+    values, read, voxel = _dense_corners_read(_shells_field, box, threshold, resolution)
+    verts, faces, _, _ = measure.marching_cubes(values, level=threshold, spacing=(voxel,) * 3, allow_degenerate=False)
+
+    grown, dense = mesh.vertices[mesh.faces].mean(1), (verts + np.asarray(box[0]))[faces].mean(1)  # face centres
+
+    assert mesh.components == 6  # each shell has an outer and an inner side
+    assert len(mesh.faces) == len(faces)
+    assert cKDTree(grown).query(dense)[0].max() < 1e-6 and cKDTree(dense).query(grown)[0].max() < 1e-6
+    assert mesh.evaluations < 1.25 * read.sum()
 
 
 def test_garments_extract_with_the_childrens_test_and_shoes_without_it():

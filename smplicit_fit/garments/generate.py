@@ -21,16 +21,16 @@ class GarmentMesh:
 
 
 def udf_function(model: GarmentModel, body, shape: torch.Tensor, z: torch.Tensor, bf16: bool | None = None):
-    """A numpy field (N, 3) -> (N,) for extraction; the body's cluster bias is computed once."""
+    """A numpy field (N, 3) -> (N,) for extraction; the body's bias and the code are folded in once."""
     with torch.no_grad():
         bias = model.decoder.body_bias(model.clusters(body, shape).float())
         z = torch.as_tensor(z, dtype=torch.float32).reshape(1, -1)
-        z_cut, z_style = z[:, : model.cut_dim], z[:, model.cut_dim :]
+        decoder = model.decoder.fixed_code_layers(bias, z[:, : model.cut_dim], z[:, model.cut_dim :])
 
     def field(points: np.ndarray) -> np.ndarray:
-        with torch.no_grad(), network_precision(bf16):
-            out = model.decoder(torch.as_tensor(points)[None], bias, z_cut, z_style)
-        return out[0].float().numpy()
+        with network_precision(bf16):
+            out = decoder(torch.as_tensor(points))
+        return out.float().numpy()
 
     return field
 

@@ -67,6 +67,19 @@ class GarmentDecoder(nn.Module):
         x = torch.relu_(features + per_code[:, None, :])
         return self.trunk[2:](x.flatten(0, -2)).view(x.shape[:-1])
 
+    def fixed_code_layers(self, bias: torch.Tensor, z_cut: torch.Tensor, z_style: torch.Tensor) -> "FixedCodeDecoder":
+        """This decoder for one body (`bias` (1, 128)) and one code, as a plain chain of layers.
+
+        Extraction evaluates a few hundred thousand points of one garment. With the body's bias and the
+        code's columns folded into the layers' biases, each layer is one addmm and one in-place ReLU; `forward`
+        adds the code's part, and the first layer's bias, as passes of their own over the activations."""
+        with torch.no_grad():
+            style_columns, point_columns, cut_columns = self._first_layer_columns()
+            per_code = self.style_net(z_style) @ style_columns.T + z_cut @ cut_columns.T + self.trunk[0].bias
+            layers = [(self.point_matrix(), bias), (self.point_out.weight, self.point_out.bias), (point_columns, per_code)]
+            layers += [(linear.weight, linear.bias) for linear in self.trunk[2::2]]
+            return FixedCodeDecoder([(w.float().contiguous(), b.float().reshape(-1).contiguous()) for w, b in layers])
+
     def fold_for_evaluation(self) -> "GarmentDecoder":
         """Plain weights instead of weight normalisation, and subnormal weights (|w| < 1.2e-38) set to zero.
 
@@ -87,6 +100,27 @@ class GarmentDecoder(nn.Module):
         weight = self.trunk[0].weight
         n_style, n_point = self.style_net[-2].out_features, self.point_out.out_features
         return weight[:, :n_style], weight[:, n_style : n_style + n_point], weight[:, n_style + n_point :]
+
+
+class FixedCodeDecoder:
+    """Distances (N,) at points (N, 3) for the body and code it was made for (`GarmentDecoder.fixed_code_layers`).
+
+    The same products as `GarmentDecoder.forward`, about 1.5x its rate on 2 cores (0.15 M points/s here,
+    against 0.10 M). No gradients: fitting, which moves the code, uses the decoder itself."""
+
+    def __init__(self, layers):
+        self.layers = layers
+
+    @torch.no_grad()
+    def __call__(self, points: torch.Tensor) -> torch.Tensor:
+        (weight, bias), rest = self.layers[0], self.layers[1:]
+        with torch.autocast(points.device.type, enabled=False):  # coordinates in float32, as `point_features`
+            x = torch.relu_(torch.addmm(bias, points.float(), weight.T))
+        for k, (weight, bias) in enumerate(rest):
+            x = torch.addmm(bias, x, weight.T)
+            if k < len(rest) - 1:
+                torch.relu_(x)
+        return x[:, 0]
 
 
 NORMALISED_CUT_SPREAD = 0.2  # z_cut standard deviation of the trained upper, pants and skirt models: 0.15-0.37
