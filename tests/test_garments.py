@@ -91,6 +91,31 @@ def test_folded_decoder_has_no_subnormal_weights_and_computes_the_same():
     assert torch.allclose(before, after, rtol=0, atol=1e-7)
 
 
+@pytest.mark.parametrize("folded", [False, True])
+def test_fixed_code_chain_gives_the_decoders_distances(folded):
+    """Extraction's layer chain for one body and code: the decoder's distances, weight-normalised or folded;
+    another code gives other distances (the code is folded in, not ignored)."""
+    torch.manual_seed(1)
+    decoder = GarmentDecoder(20, 6, 12)
+    if folded:
+        decoder.fold_for_evaluation()
+    points, bias = torch.randn(1, 500, 3) * 0.2, decoder.body_bias(torch.randn(1, 20, 3) * 0.3).detach()
+    z_cut, z_style = torch.randn(1, 6), torch.randn(1, 12)
+    with torch.no_grad():
+        expected = decoder(points, bias, z_cut, z_style)[0]
+    chain = decoder.fixed_code_layers(bias, z_cut, z_style)
+    assert torch.allclose(chain(points[0]), expected, rtol=0, atol=1e-6)
+    # and the same gradients with respect to the points (a shell's tightening follows them)
+    grad_points = points.clone().requires_grad_(True)
+    (expected_gradient,) = torch.autograd.grad(decoder(grad_points, bias, z_cut, z_style).sum(), grad_points)
+    chain_points = points[0].clone().requires_grad_(True)
+    (gradient,) = torch.autograd.grad(chain(chain_points).sum(), chain_points)
+    assert torch.allclose(gradient, expected_gradient[0], rtol=0, atol=1e-6)
+    assert expected_gradient.abs().max() > 1e-3
+    other = decoder.fixed_code_layers(bias, z_cut + 1.0, z_style)
+    assert (other(points[0]) - expected).abs().max() > 1e-4
+
+
 def test_loaded_models_are_folded_and_round_trip_through_save(tmp_path):
     model = load_garment_model("pants")
     assert "point_in.weight" in model.decoder.state_dict()

@@ -8,11 +8,13 @@ The finest level is then grown from the points already known to lie inside the s
 with a corner inside is the only kind marching cubes can cut, so each inside point's 26 neighbours are
 evaluated, and the neighbours' in turn, until no new point is inside. That evaluates the cut cells' corners and
 little else (pants at 256^3: 198k evaluations against 313k from the cells' test alone, the same mesh), and it
-starts from the level two above the finest, whose points inside the shell, 4 voxels apart, reach every piece
-of a garment's shell (a piece none of them falls in is far below the 10 % kept; the level between is skipped).
-The points go to the network in chunks of 8192, whose activations stay in cache (pants at 256^3: 1.3 s
-against 2.1 s in chunks of 131072 on an earlier 2-core machine; 4.2 s against 4.7 s, medians of 3, on a
-2-core 2.0 GHz Xeon). Marching cubes of an unsigned field at t_d > 0 gives a thin closed shell around the
+starts from the level two above the finest, whose points inside the shell lie 4 voxels apart (the level
+between is skipped). A piece of shell that none of them falls in is not found: in 648 extractions of every
+prototype and 600 random codes at 128^3-256^3 no piece that would be kept was missed (only specks below
+the 10 % kept). The growth keeps two bytes of scratch per grid point (35 MB at 256^3).
+The points go to the network in chunks of 8192, whose activations stay in cache (on a 2-core 2.0 GHz Xeon,
+0.15 M points/s in chunks of 2048-8192 against 0.12 M in chunks of 16384; pants at 256^3 on an earlier
+2-core machine: 1.3 s against 2.1 s in chunks of 131072). Marching cubes of an unsigned field at t_d > 0 gives a thin closed shell around the
 garment (paper Sec. 3.4).
 """
 from dataclasses import dataclass
@@ -42,7 +44,7 @@ class ExtractedMesh:
     faces: np.ndarray  # (F, 3)
     evaluations: int  # field evaluations used
     voxel: float  # finest cell size, metres
-    components: int  # connected pieces found (each holds a point of the level two above the finest) before dropping small ones
+    components: int  # connected pieces found before dropping small ones (only pieces the growth reaches)
 
 
 def _evaluate(field, points, chunk):

@@ -8,6 +8,7 @@ from torch.nn.utils import parametrize
 from ..body import skinning
 from .extract import CHILD_LIPSCHITZ, extract_mesh
 from .model import GarmentModel
+from .network import FixedCodeDecoder
 from .precision import network_precision
 
 
@@ -20,15 +21,20 @@ class GarmentMesh:
     components: int = 0
 
 
-def udf_function(model: GarmentModel, body, shape: torch.Tensor, z: torch.Tensor, bf16: bool | None = None):
-    """A numpy field (N, 3) -> (N,) for extraction; the body's bias and the code are folded in once."""
+def fixed_code_decoder(model: GarmentModel, body, shape: torch.Tensor, z) -> FixedCodeDecoder:
+    """The model's network for one body shape and one code, with both folded in once."""
     with torch.no_grad():
         bias = model.decoder.body_bias(model.clusters(body, shape).float())
         z = torch.as_tensor(z, dtype=torch.float32).reshape(1, -1)
-        decoder = model.decoder.fixed_code_layers(bias, z[:, : model.cut_dim], z[:, model.cut_dim :])
+        return model.decoder.fixed_code_layers(bias, z[:, : model.cut_dim], z[:, model.cut_dim :])
+
+
+def udf_function(model: GarmentModel, body, shape: torch.Tensor, z: torch.Tensor, bf16: bool | None = None):
+    """A numpy field (N, 3) -> (N,) for extraction."""
+    decoder = fixed_code_decoder(model, body, shape, z)
 
     def field(points: np.ndarray) -> np.ndarray:
-        with network_precision(bf16):
+        with torch.no_grad(), network_precision(bf16):
             out = decoder(torch.as_tensor(points))
         return out.float().numpy()
 
@@ -39,19 +45,15 @@ def tighten_shell(model: GarmentModel, body, shape, z, vertices: np.ndarray, lev
                   chunk: int = 8192, max_step: float | None = None, bf16: bool | None = None) -> np.ndarray:
     """Move shell vertices along the field's gradient onto the `level` set (a Newton step on the distance):
     the shell marching cubes finds at t_d sits t_d off the garment; this brings both sides closer."""
-    with torch.no_grad():
-        bias = model.decoder.body_bias(model.clusters(body, shape).float())
-    z = torch.as_tensor(z, dtype=torch.float32).reshape(1, -1)
-    z_cut, z_style = z[:, : model.cut_dim], z[:, model.cut_dim :]
+    decoder = fixed_code_decoder(model, body, shape, z)
     out = np.array(vertices, dtype=np.float32)
     for _ in range(steps):
         for start in range(0, len(out), chunk):
-            points = torch.as_tensor(out[start : start + chunk])[None].requires_grad_(True)
+            points = torch.as_tensor(out[start : start + chunk]).requires_grad_(True)
             with network_precision(bf16):
-                value = model.decoder(points, bias, z_cut, z_style).float()
+                value = decoder(points).float()
             (gradient,) = torch.autograd.grad(value.sum(), points)
-            gradient = gradient[0]
-            step = ((value[0] - level) / gradient.square().sum(-1).clamp_min(0.25))[:, None] * gradient
+            step = ((value - level) / gradient.square().sum(-1).clamp_min(0.25))[:, None] * gradient
             # Never more than half the shell's thickness at once.
             limit = max_step if max_step is not None else 0.5 * model.threshold
             step = step.clamp(-limit, limit)

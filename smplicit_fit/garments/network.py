@@ -76,7 +76,8 @@ class GarmentDecoder(nn.Module):
         with torch.no_grad():
             style_columns, point_columns, cut_columns = self._first_layer_columns()
             per_code = self.style_net(z_style) @ style_columns.T + z_cut @ cut_columns.T + self.trunk[0].bias
-            layers = [(self.point_matrix(), bias), (self.point_out.weight, self.point_out.bias), (point_columns, per_code)]
+            layers = [(self.point_matrix(), bias), (self.point_out.weight, self.point_out.bias),
+                      (point_columns, per_code)]
             layers += [(linear.weight, linear.bias) for linear in self.trunk[2::2]]
             return FixedCodeDecoder([(w.float().contiguous(), b.float().reshape(-1).contiguous()) for w, b in layers])
 
@@ -105,13 +106,13 @@ class GarmentDecoder(nn.Module):
 class FixedCodeDecoder:
     """Distances (N,) at points (N, 3) for the body and code it was made for (`GarmentDecoder.fixed_code_layers`).
 
-    The same products as `GarmentDecoder.forward`, about 1.5x its rate on 2 cores (0.15 M points/s here,
-    against 0.10 M). No gradients: fitting, which moves the code, uses the decoder itself."""
+    The same products as `GarmentDecoder.forward`, about 1.5x its rate (0.15 M points/s against 0.10 M on a
+    2-core 2.0 GHz Xeon). Gradients reach the points only (a shell's tightening); fitting, which moves the
+    code, uses the decoder itself."""
 
     def __init__(self, layers):
         self.layers = layers
 
-    @torch.no_grad()
     def __call__(self, points: torch.Tensor) -> torch.Tensor:
         (weight, bias), rest = self.layers[0], self.layers[1:]
         with torch.autocast(points.device.type, enabled=False):  # coordinates in float32, as `point_features`
