@@ -2,6 +2,7 @@ import numpy as np
 import pytest
 import torch
 import trimesh
+from scipy import ndimage
 from scipy.spatial import cKDTree
 from skimage import measure
 
@@ -221,8 +222,6 @@ def _shells_field(p):
 def _dense_corners_read(field, box, threshold, resolution):
     """The dense grid's values and which of its points marching cubes reads: corners of cells with a corner
     inside the shell."""
-    from scipy import ndimage
-
     lo, hi = np.asarray(box[0], float), np.asarray(box[1], float)
     voxel = (hi - lo).max() / resolution
     axes = [lo[k] + voxel * np.arange(int(np.ceil((hi[k] - lo[k]) / voxel)) + 1) for k in range(3)]
@@ -241,13 +240,11 @@ def test_the_grown_finest_level_gives_the_dense_grids_mesh(resolution):
                                 keep_fraction=0.0)
     values, read, voxel = _dense_corners_read(_shells_field, box, threshold, resolution)
     verts, faces, _, _ = measure.marching_cubes(values, level=threshold, spacing=(voxel,) * 3, allow_degenerate=False)
-
     grown, dense = mesh.vertices[mesh.faces].mean(1), (verts + np.asarray(box[0]))[faces].mean(1)  # face centres
-
     assert mesh.components == 6  # each shell has an outer and an inner side
     assert len(mesh.faces) == len(faces)
     assert cKDTree(grown).query(dense)[0].max() < 1e-6 and cKDTree(dense).query(grown)[0].max() < 1e-6
-    assert mesh.evaluations < 1.25 * read.sum()
+    assert mesh.evaluations < 1.25 * read.sum()  # measured 1.17 at 96, 1.15 at 128
 
 
 def test_garments_extract_with_the_childrens_test_and_shoes_without_it():
