@@ -51,7 +51,7 @@ def run(args):
     with staged_output(args.out, args.force) as staging:
         trimesh.Trimesh(vertices, body.faces, process=False).export(os.path.join(staging, "body.ply"))
         drawable = render.Drawable(vertices, body.faces, color=render.PALETTE["skin"])
-        views = [render.render([drawable], view, height=480) for view in ("front", "side", "back")]
+        views = render.render_views([drawable], ("front", "side", "back"), height=480)
         render.save_png(os.path.join(staging, "preview.png"), render.hstack(views))
         record = {
             "body_model": body.name,

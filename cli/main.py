@@ -49,7 +49,9 @@ def _common(parser):
     parser.add_argument("--quiet", action="store_true", help="no progress display")
 
 
-def build_parser():
+def build_parser(command: str | None = None):
+    """The parser, with the arguments of `command` alone: a command's module brings in its whole stack (torch,
+    open3d, the fitting code: 6-10 s), so the other commands only list their summaries."""
     parser = argparse.ArgumentParser(
         prog="smplicit-fit",
         description="Fit a body plus separate, editable garment meshes to 3D scans of dressed people "
@@ -61,7 +63,7 @@ def build_parser():
         _common(p)
         if module is None:
             p.add_argument("rest", nargs=argparse.REMAINDER, help=argparse.SUPPRESS)
-        else:
+        elif name == command:
             importlib.import_module(module).add_arguments(p)
     return parser
 
@@ -80,7 +82,7 @@ def _what_was_kept(command: str) -> str:
 
 def main(argv=None) -> int:
     argv = _normalise_argv(list(sys.argv[1:] if argv is None else argv))
-    parser = build_parser()
+    parser = build_parser(argv[0] if argv and argv[0] in COMMANDS else None)
     if not argv:
         parser.print_help()
         return 2

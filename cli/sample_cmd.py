@@ -98,7 +98,7 @@ def run(args):
         for vertices, garment in ((body_canonical, mesh), (body_posed, posed)):
             drawables = [render.Drawable(vertices, body.faces, color=render.PALETTE["skin"]),
                          render.Drawable(garment.vertices, garment.faces, color=colour)]
-            views += [render.render(drawables, view, 400) for view in ("front", "side")]
+            views += render.render_views(drawables, ("front", "side"), 400)
         render.save_png(os.path.join(staging, "preview.png"), render.hstack(views))
         with open(os.path.join(staging, "garment.json"), "w") as handle:
             json.dump({"class": args.cls, "z": z.tolist(), "z_cut": z[: model.cut_dim].tolist(), "z_style": z[model.cut_dim :].tolist(),

@@ -69,7 +69,7 @@ def _one_scan(task):
     write_scan_folder(os.path.join(folder, name), scan, body.name, seed=[seed, 2, k])
     colours = render.label_colors(scan.labels)
     drawable = render.Drawable(scan.vertices, scan.faces, vertex_colors=colours)
-    tile = render.hstack([render.render([drawable], view, 240) for view in ("front", "back")])
+    tile = render.hstack(render.render_views([drawable], ("front", "back"), 240))
     record = {"name": name, "outfit": [[g["class"], g["type"]] for g in scan.outfit], "vertices": len(scan.vertices)}
     return k, tile, record
 

@@ -121,7 +121,7 @@ class Outfit:
         bounds = (corners.min(0), corners.max(0))
         rows = []
         for group in groups:
-            rows.append(render.hstack([render.render(group, view, height, bounds=bounds) for view in ("front", "side", "back")]))
+            rows.append(render.hstack(render.render_views(group, ("front", "side", "back"), height, bounds=bounds)))
         return render.hstack(rows, gap=24)
 
     @classmethod

@@ -75,10 +75,23 @@ def render(drawables, view="front", height=480, bounds=None, background=(255, 25
 
     bounds: optional (lo, hi) corners to frame, so several images share one scale.
     """
+    return render_views(drawables, (view,), height, bounds, background, margin)[0]
+
+
+def render_views(drawables, views, height=480, bounds=None, background=(255, 255, 255), margin=0.04):
+    """`render` of the same drawables from each of `views`. The meshes are joined, and their ray-casting
+    structure and normals built, once for all views: that is 0.7 s of a 1.3 s view of a 280k-face scene."""
     drawables = [d for d in drawables if len(d.vertices)]
+    meshes = [d for d in drawables if d.faces is not None and len(d.faces)]
+    clouds = [d for d in drawables if d.faces is None or not len(d.faces)]
+    scene = _joined_meshes(meshes) if meshes else None
+    lo, hi = bounds if bounds is not None else _bounds(drawables)
+    return [_render_view(scene, clouds, view, height, lo, hi, background, margin) for view in views]
+
+
+def _render_view(scene, clouds, view, height, lo, hi, background, margin):
     direction = VIEWS[view]
     right, up = _camera_axes(direction)
-    lo, hi = bounds if bounds is not None else _bounds(drawables)
     corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
     centre = (lo + hi) / 2.0
     extent_r = np.ptp(corners @ right) * (1 + 2 * margin) + 1e-6
@@ -93,17 +106,15 @@ def render(drawables, view="front", height=480, bounds=None, background=(255, 25
     light = -direction + 0.6 * up + 0.3 * right
     light /= np.linalg.norm(light)
 
-    meshes = [d for d in drawables if d.faces is not None and len(d.faces)]
-    clouds = [d for d in drawables if d.faces is None or not len(d.faces)]
-    if meshes:
-        _cast_meshes(meshes, image, zbuffer, centre, right, up, direction, scale, depth_range, light)
+    if scene is not None:
+        _cast_meshes(*scene, image, zbuffer, centre, right, up, direction, scale, depth_range, light)
     for cloud in clouds:
         _splat_points(cloud, image, zbuffer, centre, right, up, direction, scale, light)
     return np.clip(image, 0, 255).astype(np.uint8)
 
 
-def _cast_meshes(meshes, image, zbuffer, centre, right, up, direction, scale, depth_range, light):
-    height, width = zbuffer.shape
+def _joined_meshes(meshes):
+    """(one trimesh of all the meshes, per-vertex colours (V, 3)); trimesh caches its ray casting and normals."""
     vertex_list, face_list, colour_list = [], [], []
     offset = 0
     for d in meshes:
@@ -115,9 +126,11 @@ def _cast_meshes(meshes, image, zbuffer, centre, right, up, direction, scale, de
         else:
             colour_list.append(np.tile(np.asarray(d.color, np.float32), (len(v), 1)))
         offset += len(v)
-    mesh = trimesh.Trimesh(np.concatenate(vertex_list), np.concatenate(face_list), process=False)
-    colours = np.concatenate(colour_list)
+    return trimesh.Trimesh(np.concatenate(vertex_list), np.concatenate(face_list), process=False), np.concatenate(colour_list)
 
+
+def _cast_meshes(mesh, colours, image, zbuffer, centre, right, up, direction, scale, depth_range, light):
+    height, width = zbuffer.shape
     jj, ii = np.meshgrid(np.arange(width), np.arange(height))
     u = (jj + 0.5 - width / 2.0) / scale
     v = (height / 2.0 - (ii + 0.5)) / scale

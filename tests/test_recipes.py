@@ -111,3 +111,18 @@ def test_help_lists_every_command():
     result = _run_cli("--help")
     for command in ("fit", "photos", "bench", "sample", "edit", "repose", "train", "wardrobe", "body"):
         assert command in result.stdout
+
+
+def test_only_the_command_run_is_imported():
+    """Listing the commands loads none of their stacks (torch and open3d took 6-10 s before any command ran);
+    a command's own arguments are still there."""
+    script = ("import sys; from cli.main import main\n"
+              "try:\n    main(sys.argv[1:])\nexcept SystemExit:\n    pass\n"
+              "print(sorted(m for m in ('torch', 'open3d', 'cli.fit_cmd', 'cli.sample_cmd') if m in sys.modules))")
+    listing = subprocess.run([sys.executable, "-c", script, "--help"], capture_output=True, text=True, timeout=300)
+    assert listing.returncode == 0 and listing.stdout.strip().endswith("[]")
+    sample = subprocess.run([sys.executable, "-c", script, "sample", "--help"], capture_output=True, text=True,
+                            timeout=300)
+    assert "--prototype" in sample.stdout
+    loaded = sample.stdout.strip().splitlines()[-1]
+    assert "cli.sample_cmd" in loaded and "cli.fit_cmd" not in loaded

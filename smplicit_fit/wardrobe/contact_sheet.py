@@ -25,7 +25,7 @@ def garment_tile(body, arrays, height=200):
     ]
     margin = 0.12 if cls in ("shoes", "hair") else 0.08
     bounds = (vertices.min(0) - margin, vertices.max(0) + margin)
-    return render.hstack([render.render(drawables, view, height, bounds=bounds) for view in ("front", "side")])
+    return render.hstack(render.render_views(drawables, ("front", "side"), height, bounds=bounds))
 
 
 def write_contact_sheet(path, body, sample_dir, entries, columns=6, height=200, limit=60):
