@@ -126,7 +126,8 @@ def _joined_meshes(meshes):
         else:
             colour_list.append(np.tile(np.asarray(d.color, np.float32), (len(v), 1)))
         offset += len(v)
-    return trimesh.Trimesh(np.concatenate(vertex_list), np.concatenate(face_list), process=False), np.concatenate(colour_list)
+    mesh = trimesh.Trimesh(np.concatenate(vertex_list), np.concatenate(face_list), process=False)
+    return mesh, np.concatenate(colour_list)
 
 
 def _cast_meshes(mesh, colours, image, zbuffer, centre, right, up, direction, scale, depth_range, light):
