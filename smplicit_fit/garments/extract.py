@@ -25,6 +25,8 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from skimage import measure
 
+from ..wardrobe.mesh_ops import compact, marching_cubes
+
 CORNERS = np.array([[i, j, k] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
 NEIGHBOURS = np.stack(np.meshgrid(*[np.arange(-1, 2)] * 3, indexing="ij"), -1).reshape(-1, 3)  # with (0, 0, 0)
 # Farthest distance, in child-cell sizes, from parent corner c to child o of a cell halved along each axis:
@@ -198,16 +200,12 @@ def extract_mesh(field, lo, hi, threshold, resolution=256, lipschitz=1.2, chunk=
     within = np.all((coords >= cmin) & (coords < cmax), axis=1)
     c = coords[within] - cmin
     volume[c[:, 0], c[:, 1], c[:, 2]] = known.values[within]
-    verts, faces, _, _ = measure.marching_cubes(volume, level=threshold, spacing=(voxel,) * 3, allow_degenerate=False)
+    verts, faces = marching_cubes(volume, lo + cmin * voxel, voxel, threshold)
     if len(faces) == 0:
         return ExtractedMesh(np.zeros((0, 3)), np.zeros((0, 3), np.int64), evaluations, voxel, 0)
-    verts = verts + lo + cmin * voxel
     labels = face_components(faces, len(verts))
     sizes = np.bincount(labels)
-    faces = faces[(sizes >= keep_fraction * sizes.max())[labels]]
-    used = np.zeros(len(verts), bool)
-    used[faces.ravel()] = True
-    mesh = trimesh.Trimesh(verts[used], (np.cumsum(used) - 1)[faces], process=False)
+    mesh = trimesh.Trimesh(*compact(verts, faces[(sizes >= keep_fraction * sizes.max())[labels]]), process=False)
     if smooth_iterations:
         trimesh.smoothing.filter_taubin(mesh, iterations=smooth_iterations)
     return ExtractedMesh(np.asarray(mesh.vertices), np.asarray(mesh.faces), evaluations, voxel, len(sizes))

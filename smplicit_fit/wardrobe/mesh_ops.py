@@ -64,8 +64,10 @@ def cut_by_field(vertices: np.ndarray, faces: np.ndarray, keep: np.ndarray):
 
 
 def compact(vertices, faces):
-    """Drop unreferenced vertices and renumber."""
-    used = np.unique(faces)
+    """Drop unreferenced vertices and renumber (in their order: the referenced indices, sorted)."""
+    referenced = np.zeros(len(vertices), bool)
+    referenced[np.asarray(faces).ravel()] = True
+    used = np.flatnonzero(referenced)  # np.unique(faces) without sorting the faces' repeats
     remap = np.full(len(vertices), -1, dtype=np.int64)
     remap[used] = np.arange(len(used))
     return vertices[used], remap[faces]
