@@ -202,7 +202,7 @@ def test_testing_children_before_their_corners_saves_evaluations_and_keeps_the_s
 
     box = ([-0.3] * 3, [0.3] * 3)
     plain = extract.extract_mesh(field, *box, threshold, resolution=resolution, smooth_iterations=0)
-    # The test prunes the coarse levels only (the finest grows from the shell's points): measured 0.955 and 0.98.
+    # The test prunes the coarse levels only (the finest is traced along the surface): measured 0.955 and 0.98.
     for slope, share in ((1.0, 0.97), (extract.CHILD_LIPSCHITZ, 0.99)):
         tested = extract.extract_mesh(field, *box, threshold, resolution=resolution, smooth_iterations=0,
                                       child_lipschitz=slope)
@@ -220,31 +220,40 @@ def _shells_field(p):
 
 
 def _dense_corners_read(field, box, threshold, resolution):
-    """The dense grid's values and which of its points marching cubes reads: corners of cells with a corner
-    inside the shell."""
+    """The dense grid's values and which of its points marching cubes reads: corners of cells that have
+    corners on both sides of the threshold."""
     lo, hi = np.asarray(box[0], float), np.asarray(box[1], float)
     voxel = (hi - lo).max() / resolution
     axes = [lo[k] + voxel * np.arange(int(np.ceil((hi[k] - lo[k]) / voxel)) + 1) for k in range(3)]
     grid = np.stack(np.meshgrid(*axes, indexing="ij"), -1)
     values = field(grid.reshape(-1, 3).astype(np.float32)).reshape(grid.shape[:3]).astype(np.float32)
-    return values, ndimage.binary_dilation(values < threshold, np.ones((3, 3, 3), bool)), voxel
+    inside = (values < threshold).astype(np.int8)
+    count = sum(inside[i : inside.shape[0] - 1 + i, j : inside.shape[1] - 1 + j, k : inside.shape[2] - 1 + k]
+                for i in (0, 1) for j in (0, 1) for k in (0, 1))
+    cut = (count > 0) & (count < 8)
+    read = np.zeros(values.shape, bool)
+    for i, j, k in np.ndindex(2, 2, 2):  # a cut cell's eight corners
+        read[i : read.shape[0] - 1 + i, j : read.shape[1] - 1 + j, k : read.shape[2] - 1 + k] |= cut
+    return values, read, voxel
 
 
-@pytest.mark.parametrize("resolution", [96, 128])
-def test_the_grown_finest_level_gives_the_dense_grids_mesh(resolution):
-    """Grown from the inside points two levels up, the finest level finds all three shells, the small sphere's
-    and the torus's included, face for face as marching cubes over the whole dense grid, and evaluates little
-    beyond the points that marching cubes reads."""
-    box, threshold = ([-0.3] * 3, [0.3] * 3), 0.006
+@pytest.mark.parametrize("resolution, threshold, pieces", [(96, 0.006, 6), (128, 0.006, 6), (128, 0.02, 5)])
+def test_the_traced_finest_level_gives_the_dense_grids_mesh(resolution, threshold, pieces):
+    """Traced from the coarse grid's crossings two levels up, the finest level finds every side of the three
+    shells, the small sphere's and the torus's included, face for face as marching cubes over the whole dense
+    grid, and evaluates little beyond the corners of the cells marching cubes cuts. At t_d = 2 cm, four voxels,
+    the torus's tube (1.2 cm) has no inner side left, and the points inside the shells that no cut cell holds
+    make the neighbourhood of the inside points 2.0x those corners: growing through it would fail the bound."""
+    box = ([-0.3] * 3, [0.3] * 3)
     mesh = extract.extract_mesh(_shells_field, *box, threshold, resolution=resolution, smooth_iterations=0,
                                 keep_fraction=0.0)
     values, read, voxel = _dense_corners_read(_shells_field, box, threshold, resolution)
     verts, faces, _, _ = measure.marching_cubes(values, level=threshold, spacing=(voxel,) * 3, allow_degenerate=False)
-    grown, dense = mesh.vertices[mesh.faces].mean(1), (verts + np.asarray(box[0]))[faces].mean(1)  # face centres
-    assert mesh.components == 6  # each shell has an outer and an inner side
+    traced, dense = mesh.vertices[mesh.faces].mean(1), (verts + np.asarray(box[0]))[faces].mean(1)  # face centres
+    assert mesh.components == pieces == len(np.unique(extract.face_components(faces, len(verts))))
     assert len(mesh.faces) == len(faces)
-    assert cKDTree(grown).query(dense)[0].max() < 1e-6 and cKDTree(dense).query(grown)[0].max() < 1e-6
-    assert mesh.evaluations < 1.25 * read.sum()  # measured 1.17 at 96, 1.15 at 128
+    assert cKDTree(traced).query(dense)[0].max() < 1e-6 and cKDTree(dense).query(traced)[0].max() < 1e-6
+    assert mesh.evaluations < 1.2 * read.sum()  # measured 1.17 and 1.15 at 6 mm, 1.15 at 2 cm
 
 
 def test_garments_extract_with_the_childrens_test_and_shoes_without_it():

@@ -4,18 +4,19 @@ The coarse levels only find where the shell is. Every point of a cell of size v 
 one of its corners, so where the smallest corner value exceeds t_d + L v sqrt(3) / 2 the field cannot reach
 t_d inside (distance fields change at most 1 per metre, L = 1; the learned one is given some slack). Each child
 of a kept cell is tested the same way against its parent's eight corners before its own are evaluated.
-The finest level is then grown from the points already known to lie inside the shell (value < t_d): a cell
-with a corner inside is the only kind marching cubes can cut, so each inside point's 26 neighbours are
-evaluated, and the neighbours' in turn, until no new point is inside. That evaluates the cut cells' corners and
-little else (pants at 256^3: 198k evaluations against 313k from the cells' test alone, the same mesh), and it
-starts from the level two above the finest, whose points inside the shell lie 4 voxels apart (the level
-between is skipped). A piece of shell that none of them falls in is not found: in 648 extractions of every
-prototype and 600 random codes at 128^3-256^3 no piece that would be kept was missed (only specks below
-the 10 % kept). The growth keeps two bytes of scratch per grid point (35 MB at 256^3).
+The finest level is then traced along the surface, from the level two above it: each of that level's edges
+from a point inside the shell (value < t_d) to one outside holds a finest cell the surface cuts, and from
+those cells the trace crosses every face whose corners lie on both sides of t_d. So it evaluates the corners
+of the cells marching cubes cuts and nothing else, also where the shell is several voxels thick and its
+inside holds points no cut cell has (shoes at 256^3: 221k evaluations against 322k when every neighbour of an
+inside point was evaluated, the same mesh; pants 197k against 198k). A piece of surface that crosses none of
+those coarse edges is not found: in 238 extractions of every prototype at 128^3-256^3 and 190 random codes,
+the trace gave the same faces as that growth through the inside did, which 648 extractions had checked
+against the dense grid. Marching cubes then runs over the cut cells only.
 The points go to the network in chunks of 8192, whose activations stay in cache (on a 2-core 2.0 GHz Xeon,
 0.15 M points/s in chunks of 2048-8192 against 0.12 M in chunks of 16384; pants at 256^3 on an earlier
-2-core machine: 1.3 s against 2.1 s in chunks of 131072). Marching cubes of an unsigned field at t_d > 0 gives a thin closed shell around the
-garment (paper Sec. 3.4).
+2-core machine: 1.3 s against 2.1 s in chunks of 131072). Marching cubes of an unsigned field at t_d > 0 gives
+a thin closed shell around the garment (paper Sec. 3.4).
 """
 from dataclasses import dataclass
 
@@ -28,7 +29,6 @@ from skimage import measure
 from ..wardrobe.mesh_ops import compact, marching_cubes
 
 CORNERS = np.array([[i, j, k] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
-NEIGHBOURS = np.stack(np.meshgrid(*[np.arange(-1, 2)] * 3, indexing="ij"), -1).reshape(-1, 3)  # with (0, 0, 0)
 # Farthest distance, in child-cell sizes, from parent corner c to child o of a cell halved along each axis:
 # one along an axis where they agree, two where they differ.
 CHILD_REACH = np.sqrt((((CORNERS[:, None, :] != CORNERS[None, :, :]) + 1) ** 2).sum(-1))
@@ -46,7 +46,7 @@ class ExtractedMesh:
     faces: np.ndarray  # (F, 3)
     evaluations: int  # field evaluations used
     voxel: float  # finest cell size, metres
-    components: int  # connected pieces found before dropping small ones (only pieces the growth reaches)
+    components: int  # connected pieces found before dropping small ones (only pieces the trace reaches)
 
 
 def _evaluate(field, points, chunk):
@@ -71,60 +71,123 @@ def _near_flagged(cells: np.ndarray, flagged: np.ndarray, reach: int = 2) -> np.
     return np.isin(np.ravel_multi_index((cells + reach).T, size), np.ravel_multi_index(near.T, size))
 
 
-class _KnownSamples:
-    """Field values at finest-grid points, keyed by the point's index in the grid padded by one on each side
-    (so that a point's 26 neighbours are fixed key offsets and never wrap), kept sorted for lookups."""
+class _Samples:
+    """Field values at finest-grid points, stored densely over the grid padded by one on each side (so that a
+    point's or a cell's neighbours are fixed key offsets and never wrap), with scratch for deduplicating keys.
+    A cell is keyed by its lowest corner. Six bytes per grid point: 100 MB at 256^3."""
 
-    def __init__(self, points_shape):
+    def __init__(self, points_shape, outside: float):
         self.padded = np.asarray(points_shape) + 2
-        self.keys = np.empty(0, np.int64)
-        self.values = np.empty(0, np.float32)
-        self.neighbour_offsets = NEIGHBOURS @ np.array([self.padded[1] * self.padded[2], self.padded[2], 1])
+        self.strides = np.array([self.padded[1] * self.padded[2], self.padded[2], 1])
+        self.values = np.full(int(np.prod(self.padded)), np.nan, np.float32)  # NaN: not evaluated
+        self.outside = outside
+        self._marks = np.zeros(len(self.values), bool)
 
     def key(self, coords):
-        return np.ravel_multi_index((np.asarray(coords) + 1).T, self.padded)
+        return (np.asarray(coords) + 1) @ self.strides
 
     def coords(self, keys):
         return np.stack(np.unravel_index(keys, self.padded), -1) - 1
 
-    def add(self, keys, values):
-        """Insert new keys (sorted, none known yet) and their values."""
-        at = np.searchsorted(self.keys, keys)
-        self.keys, self.values = np.insert(self.keys, at, keys), np.insert(self.values, at, values)
-
-    def lookup(self, keys):
-        """(found, values) for sorted unique keys; values only where found."""
-        if not len(self.keys):
-            return np.zeros(len(keys), bool), np.zeros(len(keys), np.float32)
-        at = np.minimum(np.searchsorted(self.keys, keys), len(self.keys) - 1)
-        return self.keys[at] == keys, self.values[at]
-
-
-def _grow_shell(field, known: _KnownSamples, lo, voxel, threshold, chunk) -> int:
-    """Evaluate every finest-grid neighbour of a point inside the shell, until none is new; evaluations used."""
-    unseen = np.zeros(tuple(known.padded), bool)
-    unseen[1:-1, 1:-1, 1:-1] = True  # the padding is never evaluated
-    unseen = unseen.ravel()
-    unseen[known.keys] = False
-    picked = np.zeros_like(unseen)
-    frontier = known.keys[known.values < threshold]
-    evaluations = 0
-    while len(frontier):
-        keys = (frontier[:, None] + known.neighbour_offsets[None]).ravel()
-        keys = keys[unseen[keys]]
+    def unique(self, keys):
+        """Sorted unique keys, by marking: faster than sorting the repeats (a point is a corner of 8 cells)."""
         if not len(keys):
-            break
-        # Sorted and unique by marking, which is faster than sorting the repeats (a point neighbours up to 26).
+            return keys
         first, last = keys.min(), keys.max() + 1
-        picked[keys] = True
-        keys = first + np.flatnonzero(picked[first:last])
-        picked[keys] = False
-        unseen[keys] = False
-        values = _evaluate(field, (lo + known.coords(keys) * voxel).astype(np.float32), chunk)
-        evaluations += len(keys)
-        known.add(keys, values)
-        frontier = keys[values < threshold]
-    return evaluations
+        self._marks[keys] = True
+        keys = first + np.flatnonzero(self._marks[first:last])
+        self._marks[keys] = False
+        return keys
+
+    def evaluate(self, field, keys, lo, voxel, chunk) -> int:
+        """Evaluate the field at those of the unique `keys` not yet known; evaluations used."""
+        keys = keys[np.isnan(self.values[keys])]
+        if len(keys):
+            self.values[keys] = _evaluate(field, (lo + self.coords(keys) * voxel).astype(np.float32), chunk)
+        return len(keys)
+
+    def volume(self, cmin, cmax):
+        """The values at grid points cmin..cmax-1 as a 3-D array, unevaluated points outside the shell."""
+        block = self.values.reshape(tuple(self.padded))[tuple(slice(a + 1, b + 1) for a, b in zip(cmin, cmax))]
+        return np.nan_to_num(block, nan=self.outside)
+
+
+def _seed_cells(field, samples: _Samples, step, final_shape, lo, voxel, threshold, chunk):
+    """(cells, evaluations): finest cells the shell's surface crosses, found on the coarse grid's edges.
+
+    Every coarse edge (`step` finest cells long) from a known point inside the shell to a known one outside
+    holds a finest edge where the field crosses t_d. It is bracketed by regula falsi on the finest points
+    along it, two at a time (nearly always one round: both lie where the field is about linear), and the
+    four cells around that finest edge are cut by marching cubes' surface."""
+    known = np.flatnonzero(~np.isnan(samples.values))
+    start = known[samples.values[known] < threshold]
+    coords = samples.coords(start)
+    cells, evaluations = [], 0
+    for axis in range(3):
+        others = [k for k in range(3) if k != axis]
+        for sign in (1, -1):
+            room = (coords[:, axis] + sign * step >= 0) & (coords[:, axis] + sign * step <= final_shape[axis])
+            stride = sign * samples.strides[axis]
+            a_key = start[room]
+            a_key = a_key[samples.values[a_key + step * stride] >= threshold]  # NaN (never evaluated): no
+            a, b = np.zeros(len(a_key), np.int64), np.full(len(a_key), step)  # the bracket, in finest cells
+            while len(a_key) and (b - a > 1).any():
+                open_ = b - a > 1
+                va, vb = samples.values[a_key + a * stride], samples.values[a_key + b * stride]
+                guess = a + (threshold - va) / (vb - va) * (b - a)
+                low = np.clip(np.floor(guess).astype(np.int64), a, b - 1)
+                low = np.where(open_, low, a)
+                pair = np.concatenate([a_key + low * stride, a_key + (low + 1) * stride])
+                evaluations += samples.evaluate(field, samples.unique(pair[np.tile(open_, 2)]), lo, voxel, chunk)
+                v_low, v_high = samples.values[a_key + low * stride], samples.values[a_key + (low + 1) * stride]
+                bracketed = (v_low < threshold) & (v_high >= threshold)
+                a = np.where(open_ & bracketed, low, np.where(open_ & (v_high < threshold), low + 1, a))
+                b = np.where(open_ & bracketed, low + 1, np.where(open_ & (v_low >= threshold), low, b))
+            # The finest edge from `lower` to `lower + 1` along `axis`; the cells around it lie below it along
+            # the other two axes.
+            lower = samples.coords(a_key + np.minimum(a * stride, b * stride))
+            for j in (0, 1):
+                for k in (0, 1):
+                    cell = lower.copy()
+                    cell[:, others[0]] -= j
+                    cell[:, others[1]] -= k
+                    cells.append(cell)
+    cells = np.concatenate(cells) if cells else np.zeros((0, 3), np.int64)
+    cells = cells[np.all((cells >= 0) & (cells < final_shape), axis=1)]
+    return samples.unique(samples.key(cells)), evaluations
+
+
+# Corner offsets of a cell's two faces across each axis: (axis, sign, corners on that face).
+FACES = [(axis, sign, np.flatnonzero(CORNERS[:, axis] == (sign > 0))) for axis in range(3) for sign in (1, -1)]
+
+
+def _trace_surface(field, samples: _Samples, seeds, final_shape, lo, voxel, threshold, chunk):
+    """(cut cells, evaluations): every finest cell reachable from `seeds` through faces the surface crosses.
+
+    A face whose corners lie on both sides of t_d is crossed by the surface in both cells that share it, so
+    each cell reached is cut and only cut cells' corners are evaluated: exactly what marching cubes reads. A
+    piece of surface passes from cell to cell only through such faces (a vertex on an edge lies in the four
+    cells around it, which share faces holding that edge), so each seeded piece is traced whole."""
+    seen = np.ones(tuple(samples.padded), bool)
+    seen[tuple(slice(1, n + 1) for n in final_shape)] = False  # cells of the grid: lowest corner 0..n-1
+    seen = seen.ravel()
+    corner_offsets = CORNERS @ samples.strides
+    frontier = seeds[~seen[seeds]]
+    seen[frontier] = True
+    cut, evaluations = [], 0
+    while len(frontier):
+        corner_keys = frontier[:, None] + corner_offsets[None]
+        evaluations += samples.evaluate(field, samples.unique(corner_keys.ravel()), lo, voxel, chunk)
+        inside = samples.values[corner_keys] < threshold
+        cut.append(frontier)
+        reached = []
+        for axis, sign, face in FACES:
+            count = inside[:, face].sum(1)
+            reached.append(frontier[(count > 0) & (count < 4)] + sign * samples.strides[axis])
+        frontier = np.concatenate(reached)
+        frontier = samples.unique(frontier[~seen[frontier]])
+        seen[frontier] = True
+    return (np.concatenate(cut) if cut else np.zeros(0, np.int64)), evaluations
 
 
 def face_components(faces: np.ndarray, n_vertices: int) -> np.ndarray:
@@ -159,27 +222,25 @@ def extract_mesh(field, lo, hi, threshold, resolution=256, lipschitz=1.2, chunk=
     coarse, levels = search_levels(resolution)
     voxel = float((hi - lo).max() / (coarse * 2**levels))
     final_shape = np.ceil((hi - lo) / voxel).astype(int)  # cells per axis at the finest level
-    known = _KnownSamples(final_shape + 1)
+    samples = _Samples(final_shape + 1, outside=threshold + 1.0)
     # Coarsest level: every cell.
     step = 2**levels
     cells = np.stack(np.meshgrid(*[np.arange(int(np.ceil(final_shape[k] / step))) for k in range(3)], indexing="ij"), -1).reshape(-1, 3)
-    evaluations = 0
-    for level in range(max(levels - 1, 1)):  # down to two above the finest, which `_grow_shell` starts from
+    evaluations, coarse_levels = 0, max(levels - 1, 1)  # down to two above the finest: traced from there
+    for level in range(coarse_levels):
         step = 2 ** (levels - level)  # finest-grid units per cell at this level
         corners = (cells[:, None, :] + CORNERS[None]) * step  # (M, 8, 3) finest-grid coordinates
-        unique, inverse = np.unique(known.key(np.minimum(corners.reshape(-1, 3), final_shape)), return_inverse=True)
-        found, _ = known.lookup(unique)
-        if not found.all():
-            new_keys = unique[~found]
-            known.add(new_keys, _evaluate(field, (lo + known.coords(new_keys) * voxel).astype(np.float32), chunk))
-            evaluations += len(new_keys)
-        corner_values = known.lookup(unique)[1][inverse].reshape(-1, 8)
+        corner_keys = samples.key(np.minimum(corners.reshape(-1, 3), final_shape))
+        evaluations += samples.evaluate(field, samples.unique(corner_keys), lo, voxel, chunk)
+        corner_values = samples.values[corner_keys].reshape(-1, 8)
         reach = lipschitz * step * voxel * np.sqrt(3) / 2
         smallest = corner_values.min(1)
         active = smallest < threshold + reach
         if clip is not None and clip < threshold + reach and len(cells):
             active &= _near_flagged(cells, smallest < 0.9 * clip)
         cells = cells[active]
+        if level == coarse_levels - 1:
+            break
         children = cells[:, None, :] * 2 + CORNERS[None]  # (M, 8, 3); child o holds parent corner o
         if child_lipschitz is not None:
             # A child can reach t_d only if every parent corner c allows it: f >= f(c) - L |c - q| over
@@ -188,19 +249,17 @@ def extract_mesh(field, lo, hi, threshold, resolution=256, lipschitz=1.2, chunk=
             children = children[(corner_values[active][:, None, :] - reach_children).max(-1) < threshold]
         cells = children.reshape(-1, 3)
         cells = cells[np.all(cells < final_shape, axis=1)]
-    evaluations += _grow_shell(field, known, lo, voxel, threshold, chunk)
-    inside = known.coords(known.keys[known.values < threshold])
-    if len(inside) == 0:
+    seeds, used = _seed_cells(field, samples, step, final_shape, lo, voxel, threshold, chunk)
+    cut, traced = _trace_surface(field, samples, seeds, final_shape, lo, voxel, threshold, chunk)
+    evaluations += used + traced
+    if len(cut) == 0:
         return ExtractedMesh(np.zeros((0, 3)), np.zeros((0, 3), np.int64), evaluations, voxel, 0)
-    # Dense volume around the inside points; unknown samples are outside the shell.
-    cmin = np.maximum(inside.min(0) - 1, 0)
-    cmax = np.minimum(inside.max(0) + 2, final_shape + 1)
-    volume = np.full(tuple(cmax - cmin), threshold + 1.0, dtype=np.float32)
-    coords = known.coords(known.keys)
-    within = np.all((coords >= cmin) & (coords < cmax), axis=1)
-    c = coords[within] - cmin
-    volume[c[:, 0], c[:, 1], c[:, 2]] = known.values[within]
-    verts, faces = marching_cubes(volume, lo + cmin * voxel, voxel, threshold)
+    # Marching cubes over the cut cells only (skimage's mask names a cell by its highest corner).
+    cut = samples.coords(cut)
+    cmin, cmax = cut.min(0), cut.max(0) + 2
+    mask = np.zeros(tuple(cmax - cmin), bool)
+    mask[tuple((cut - cmin + 1).T)] = True
+    verts, faces = marching_cubes(samples.volume(cmin, cmax), lo + cmin * voxel, voxel, threshold, mask=mask)
     if len(faces) == 0:
         return ExtractedMesh(np.zeros((0, 3)), np.zeros((0, 3), np.int64), evaluations, voxel, 0)
     labels = face_components(faces, len(verts))
