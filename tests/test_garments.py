@@ -357,6 +357,31 @@ def test_shipped_cut_codes_vary_across_training_garments(cls):
     assert spread.min() > 0.02, f"{cls}: z_cut spread {np.round(spread, 4)}"
 
 
+def _edge_stretch(canonical, posed, faces):
+    edges = trimesh.Trimesh(canonical, faces, process=False).edges_unique
+    return np.linalg.norm(posed[edges[:, 0]] - posed[edges[:, 1]], axis=1) / np.linalg.norm(
+        canonical[edges[:, 0]] - canonical[edges[:, 1]], axis=1)
+
+
+def test_a_posed_skirt_keeps_its_midline_closed(anny_body):
+    """With its nearest body vertex's skinning alone, each half of a skirt's midline follows its own leg and
+    the skirt tears from hip to hem when the legs move from A* to A (the long prototype at 128^3: 284 edges
+    stretched past twice their length, up to 19x). The maps averaged across that seam keep every edge
+    within 2x, and every vertex away from it goes where its nearest body vertex's map puts it."""
+    model = load_garment_model("skirt")
+    shape = anny_body.default_shape()
+    pose = anny_body.pose_preset("a_pose", shape)
+    mesh = garment_mesh(model, anny_body, shape, torch.as_tensor(model.latent.prototypes["long"]), resolution=128)
+    with torch.no_grad():
+        nearest = anny_body.pose_points(torch.as_tensor(mesh.vertices, dtype=anny_body.dtype)[None], shape, pose,
+                                        kind=model.pose_kind)[0].numpy()
+    posed = pose_mesh(model, anny_body, mesh, shape, pose).vertices
+    assert np.sum(_edge_stretch(mesh.vertices, nearest, mesh.faces) > 2) > 100  # the tear
+    assert _edge_stretch(mesh.vertices, posed, mesh.faces).max() < 2
+    moved = np.linalg.norm(posed - nearest, axis=1)
+    assert np.median(moved) < 1e-6 and np.mean(moved > 1e-3) < 0.1  # measured 0.063
+
+
 @pytest.mark.xfail(strict=True, reason="the shipped upper model does not open the jacket front")
 def test_jacket_prototype_has_its_front_opening(anny_body):
     model = load_garment_model("upper")
