@@ -2,7 +2,6 @@ import numpy as np
 import pytest
 import torch
 import trimesh
-from scipy import ndimage
 from scipy.spatial import cKDTree
 from skimage import measure
 
