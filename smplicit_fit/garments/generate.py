@@ -140,7 +140,7 @@ def garment_pose_maps(model: GarmentModel, body, mesh: GarmentMesh, shape, pose,
     seam = np.linalg.norm(posed[edges[:, 0]] - posed[edges[:, 1]], axis=1) > SEAM_STRETCH * length
     if not seam.any():
         return maps
-    edge = float(np.median(length))
+    edge = max(float(np.median(length)), 1e-6)  # metres
     shell = trimesh.Trimesh(mesh.vertices, mesh.faces, process=False)
     average = trimesh.smoothing.laplacian_calculation(shell, equal_weight=True).tocsr()
     blended = np.zeros(len(mesh.vertices), bool)
