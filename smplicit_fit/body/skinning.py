@@ -27,7 +27,7 @@ def compose_affine(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
 
 
 def apply_affine(transforms: torch.Tensor, points: torch.Tensor) -> torch.Tensor:
-    """Apply per-point maps (B, N, 3, 4) to points (B, N, 3)."""
+    """Apply per-point maps (..., 3, 4) to points (..., 3): tensors, or numpy arrays alike."""
     return (transforms[..., :3] @ points[..., None])[..., 0] + transforms[..., 3]
 
 

@@ -134,7 +134,7 @@ def garment_pose_maps(model: GarmentModel, body, mesh: GarmentMesh, shape, pose,
     maps = maps.numpy().astype(np.float64)
     if len(mesh.faces) == 0 or not blend_seams:
         return maps
-    posed = np.einsum("nij,nj->ni", maps[:, :, :3], mesh.vertices) + maps[:, :, 3]
+    posed = skinning.apply_affine(maps, mesh.vertices)
     edges = mesh.faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2)  # each edge once per face it bounds
     length = np.linalg.norm(mesh.vertices[edges[:, 0]] - mesh.vertices[edges[:, 1]], axis=1)
     seam = np.linalg.norm(posed[edges[:, 0]] - posed[edges[:, 1]], axis=1) > SEAM_STRETCH * length
@@ -158,8 +158,7 @@ def garment_pose_maps(model: GarmentModel, body, mesh: GarmentMesh, shape, pose,
 def pose_mesh(model: GarmentModel, body, mesh: GarmentMesh, shape, pose, transl=None,
               blend_seams: bool = True) -> GarmentMesh:
     """The garment in `pose`: each vertex moved by its map from `garment_pose_maps`."""
-    maps = garment_pose_maps(model, body, mesh, shape, pose, transl, blend_seams)
-    posed = np.einsum("nij,nj->ni", maps[:, :, :3], mesh.vertices) + maps[:, :, 3]
+    posed = skinning.apply_affine(garment_pose_maps(model, body, mesh, shape, pose, transl, blend_seams), mesh.vertices)
     return GarmentMesh(mesh.cls, posed, mesh.faces, mesh.evaluations, mesh.components)
 
 
