@@ -63,9 +63,9 @@ def test_outfit_folder_validates_and_reloads(fitted, scan_folder, tmp_path):
 
 
 def test_canonical_garments_pose_to_the_written_ones(fitted, anny_body):
-    """The written garments are what their canonical meshes give when posed again as the fit poses them (by
-    nearest body vertex, `FIT_BLENDS_SEAMS`), so that an edited or re-posed outfit starts from the same
-    meshes (layering moves both: test_layering checks its maps)."""
+    """The written garments are what their canonical meshes give when posed again (`pose_mesh`, seams
+    blended), so that an edited or re-posed outfit starts from the same meshes (layering moves both:
+    test_layering checks its maps)."""
     shape = torch.as_tensor([fitted.shape], dtype=anny_body.dtype)
     pose = torch.as_tensor([fitted.pose], dtype=anny_body.dtype)
     translation = torch.as_tensor([fitted.translation], dtype=anny_body.dtype)
@@ -73,7 +73,7 @@ def test_canonical_garments_pose_to_the_written_ones(fitted, anny_body):
     for garment in fitted.garments:
         model = load_garment_model(garment.cls)
         mesh = GarmentMesh(garment.cls, garment.canonical_vertices, garment.canonical_faces)
-        posed = pose_mesh(model, anny_body, mesh, shape, pose, translation, blend_seams=False).vertices
+        posed = pose_mesh(model, anny_body, mesh, shape, pose, translation).vertices
         posed = posed @ to_scan[:3, :3].T + to_scan[:3, 3]
         error = np.linalg.norm(posed - garment.vertices, axis=1)
         assert np.median(error) < 1e-5 and np.mean(error < 1e-3) > 0.99, garment.cls

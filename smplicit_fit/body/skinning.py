@@ -1,10 +1,17 @@
 """Posing and unposing of free points with the skinning of their nearest body vertex (paper Sec. 3.5, 4.2).
 
-Pure functions on tensors; the body models supply the per-vertex transforms.
+Pure functions on tensors (numpy arrays for surfaces); the body models supply the per-vertex transforms.
 """
 import numpy as np
 import torch
+import trimesh
 from scipy.spatial import cKDTree
+
+# An edge that the nearest body vertices' maps stretch past SEAM_STRETCH times its canonical length has its
+# ends on different limbs (skin itself stretches less): there a surface posed that way would tear, and the
+# maps are averaged over the surface out to SEAM_BLEND_RADIUS from such edges.
+SEAM_STRETCH = 1.5
+SEAM_BLEND_RADIUS = 0.03  # metres
 
 
 def nearest_vertices(vertices: torch.Tensor, points: torch.Tensor) -> torch.Tensor:
@@ -91,3 +98,43 @@ def unpose_with_nearest_vertex(points, source_vertices, target_vertices, source_
     ]
     index = torch.as_tensor(np.stack(index), dtype=torch.long, device=points.device)
     return apply_affine(gather_vertex_transforms(target_to_source, index), points)
+
+
+def surface_pose_maps(canonical_vertices: torch.Tensor, vertex_maps: torch.Tensor, vertices: np.ndarray,
+                      faces: np.ndarray) -> np.ndarray:
+    """Per-vertex maps (V, 3, 4) that pose a canonical surface (a garment) lying on the canonical body.
+
+    canonical_vertices (N, 3), vertex_maps (N, 3, 4): the body's, from its `pose_maps`. Each surface vertex
+    takes its nearest body vertex's map (paper Sec. 3.5). Where neighbouring surface vertices take theirs
+    from different limbs, that tears the surface: a skirt's midline followed the left leg on one side and the
+    right leg on the other and opened from hip to hem when the legs moved from A* to A (flared prototype at
+    256^3: 679 edges stretched over twice their canonical length, up to 21x); a T-shirt's armpits and long
+    hair over the shoulders opened the same way. So within SEAM_BLEND_RADIUS of such edges
+    (measured along the surface) the maps are averaged by a lazy random walk over the mesh's edges, the
+    vertices beyond held as they are, with enough steps to spread that far whatever the mesh's resolution:
+    every vertex elsewhere moves exactly as its nearest body vertex's map says."""
+    with torch.no_grad():
+        points = torch.as_tensor(vertices, dtype=canonical_vertices.dtype)[None]
+        nearest = nearest_vertices(canonical_vertices[None], points)
+        maps = gather_vertex_transforms(vertex_maps[None], nearest)[0].numpy().astype(np.float64)
+    if len(faces) == 0:
+        return maps
+    posed = apply_affine(maps, vertices)
+    edges = faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2)  # each edge once per face it bounds
+    length = np.linalg.norm(vertices[edges[:, 0]] - vertices[edges[:, 1]], axis=1)
+    seam = np.linalg.norm(posed[edges[:, 0]] - posed[edges[:, 1]], axis=1) > SEAM_STRETCH * length
+    if not seam.any():
+        return maps
+    edge = max(float(np.median(length)), 1e-6)  # metres
+    surface = trimesh.Trimesh(vertices, faces, process=False)
+    average = trimesh.smoothing.laplacian_calculation(surface, equal_weight=True).tocsr()
+    blended = np.zeros(len(vertices), bool)
+    blended[edges[seam].ravel()] = True
+    for _ in range(int(np.ceil(SEAM_BLEND_RADIUS / edge))):  # one ring of neighbours per edge length
+        blended |= (average @ blended) > 0
+    rows, flat = average[blended], maps.reshape(-1, 12)
+    # A step stays with probability 1/2 or moves to a neighbour about one edge away: the walk's spread after
+    # n steps is about edge * sqrt(n / 2).
+    for _ in range(int(np.ceil(2 * (SEAM_BLEND_RADIUS / edge) ** 2))):
+        flat[blended] = 0.5 * flat[blended] + 0.5 * (rows @ flat)
+    return flat.reshape(-1, 3, 4)

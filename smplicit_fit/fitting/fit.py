@@ -34,9 +34,6 @@ from .target import ScanTarget
 
 MIN_HEIGHT, MAX_HEIGHT = 0.9, 2.6  # metres: what can be fitted as a standing person
 SUPPORT_GAP = 0.01  # metres above a support's top that are left out with it (its top surface's noise)
-# A fitted garment is posed as the scan was unposed, with each vertex's nearest body vertex: see
-# `garment_pose_maps`. Its seams between limbs (a skirt's midline) can show stretched triangles.
-FIT_BLENDS_SEAMS = False
 
 
 @dataclass
@@ -306,7 +303,7 @@ def _tuck_under(body, extracted, models, body_posed, target, shape, pose, transl
             continue
         canonical, posed = extracted[cls]
         canonical.vertices = canonical.vertices + canonical_displacement(models[cls], body, canonical, move, shape, pose,
-                                                                         translation, blend_seams=FIT_BLENDS_SEAMS)
+                                                                         translation)
         posed.vertices = posed.vertices + move
         notes.append(f"{cls}: {np.mean(distance > 0):.1%} of its vertices lowered under the garment worn over them "
                      f"(up to {1000 * distance.max():.0f} mm)")
@@ -352,8 +349,7 @@ def _assemble(body, state, target, scan, context, recipe, seed, started) -> Outf
         if len(canonical.faces) == 0:
             context.notes.append(f"{cls}: the fitted code gives no surface; not written")
             continue
-        extracted[cls] = (canonical, pose_mesh(model, body, canonical, shape, pose, state.translation,
-                                               blend_seams=FIT_BLENDS_SEAMS))
+        extracted[cls] = (canonical, pose_mesh(model, body, canonical, shape, pose, state.translation))
     if scan.labels is None:
         target = _drop_unseen(extracted, target, context.notes, context.asked)
     # Only with labels that came with the scan: where the fit segmented it, patches of wrong labels would

@@ -3,7 +3,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import torch
-import trimesh
 from torch.nn.utils import parametrize
 
 from ..body import skinning
@@ -103,69 +102,26 @@ def garment_mesh(model: GarmentModel, body, shape: torch.Tensor, z, resolution: 
     return GarmentMesh(model.cls, vertices, faces, extracted.evaluations, extracted.components)
 
 
-# An edge that the nearest body vertices' maps stretch past SEAM_STRETCH times its canonical length has its
-# ends on different limbs (skin itself stretches less): there the garment would tear, and the maps are
-# averaged over the garment's surface out to POSE_BLEND_RADIUS from such edges.
-SEAM_STRETCH = 1.5
-POSE_BLEND_RADIUS = 0.03  # metres
-
-
-def garment_pose_maps(model: GarmentModel, body, mesh: GarmentMesh, shape, pose, transl=None,
-                      blend_seams: bool = True) -> np.ndarray:
+def garment_pose_maps(model: GarmentModel, body, mesh: GarmentMesh, shape, pose, transl=None) -> np.ndarray:
     """Per-vertex maps (V, 3, 4) from the class's canonical pose to `pose` for a canonical garment mesh.
 
-    Each vertex takes the skinning of its nearest body vertex (paper Sec. 3.5). Where neighbouring garment
-    vertices take theirs from different limbs, that tears the garment: a skirt's midline followed the left
-    leg on one side and the right leg on the other and opened from hip to hem when the legs moved from A* to
-    A (flared prototype at 256^3: 679 edges stretched over twice their canonical length, up to 21x); a
-    T-shirt's armpits and long hair over the shoulders opened the same way. Within POSE_BLEND_RADIUS of such
-    edges (measured along the garment) the maps are averaged by a lazy random walk over the mesh's edges,
-    the vertices beyond held as they are, with enough steps to spread that far whatever the extraction's
-    resolution: every vertex elsewhere moves exactly as its nearest body vertex's map says.
-
-    blend_seams=False: the nearest body vertex's map everywhere. A fit takes that: it unposes the scan with
-    each point's nearest body vertex (`unpose_points`), so the garment it fits in the canonical pose lands on
-    the scan only when posed the same way (blended, the wardrobe scans' skirts came out 0.2-2.0 mm farther
-    from the scan, their tops and hair up to 0.2 mm, as those scans are posed by nearest vertex too)."""
+    Each vertex takes the skinning of its nearest body vertex (paper Sec. 3.5), averaged along the seams
+    where that would tear the garment (`skinning.surface_pose_maps`)."""
     with torch.no_grad():
         canonical, maps = body.pose_maps(shape, pose, transl, model.pose_kind)
-        points = torch.as_tensor(mesh.vertices, dtype=body.dtype)[None]
-        maps = skinning.gather_vertex_transforms(maps, skinning.nearest_vertices(canonical, points))[0]
-    maps = maps.numpy().astype(np.float64)
-    if len(mesh.faces) == 0 or not blend_seams:
-        return maps
-    posed = skinning.apply_affine(maps, mesh.vertices)
-    edges = mesh.faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2)  # each edge once per face it bounds
-    length = np.linalg.norm(mesh.vertices[edges[:, 0]] - mesh.vertices[edges[:, 1]], axis=1)
-    seam = np.linalg.norm(posed[edges[:, 0]] - posed[edges[:, 1]], axis=1) > SEAM_STRETCH * length
-    if not seam.any():
-        return maps
-    edge = max(float(np.median(length)), 1e-6)  # metres
-    shell = trimesh.Trimesh(mesh.vertices, mesh.faces, process=False)
-    average = trimesh.smoothing.laplacian_calculation(shell, equal_weight=True).tocsr()
-    blended = np.zeros(len(mesh.vertices), bool)
-    blended[edges[seam].ravel()] = True
-    for _ in range(int(np.ceil(POSE_BLEND_RADIUS / edge))):  # one ring of neighbours per edge length
-        blended |= (average @ blended) > 0
-    rows, flat = average[blended], maps.reshape(-1, 12)
-    # A step stays with probability 1/2 or moves to a neighbour about one edge away: the walk's spread after
-    # n steps is about edge * sqrt(n / 2).
-    for _ in range(int(np.ceil(2 * (POSE_BLEND_RADIUS / edge) ** 2))):
-        flat[blended] = 0.5 * flat[blended] + 0.5 * (rows @ flat)
-    return flat.reshape(-1, 3, 4)
+    return skinning.surface_pose_maps(canonical[0], maps[0], mesh.vertices, mesh.faces)
 
 
-def pose_mesh(model: GarmentModel, body, mesh: GarmentMesh, shape, pose, transl=None,
-              blend_seams: bool = True) -> GarmentMesh:
+def pose_mesh(model: GarmentModel, body, mesh: GarmentMesh, shape, pose, transl=None) -> GarmentMesh:
     """The garment in `pose`: each vertex moved by its map from `garment_pose_maps`."""
-    posed = skinning.apply_affine(garment_pose_maps(model, body, mesh, shape, pose, transl, blend_seams), mesh.vertices)
+    posed = skinning.apply_affine(garment_pose_maps(model, body, mesh, shape, pose, transl), mesh.vertices)
     return GarmentMesh(mesh.cls, posed, mesh.faces, mesh.evaluations, mesh.components)
 
 
 def canonical_displacement(model: GarmentModel, body, mesh: GarmentMesh, displacement: np.ndarray, shape, pose,
-                           transl=None, blend_seams: bool = True) -> np.ndarray:
+                           transl=None) -> np.ndarray:
     """The canonical-frame displacement (V, 3) of canonical `mesh` that moves its posed vertices (`pose_mesh`)
     by `displacement` (V, 3): each vertex's map inverted, so that an edited posed garment poses the same way
     again. (Moving the vertices moves their nearest body vertices little; the map is taken where they are.)"""
-    linear = garment_pose_maps(model, body, mesh, shape, pose, transl, blend_seams)[:, :, :3]
+    linear = garment_pose_maps(model, body, mesh, shape, pose, transl)[:, :, :3]
     return np.linalg.solve(linear, np.asarray(displacement, np.float64)[..., None])[..., 0]

@@ -14,7 +14,7 @@ import torch
 import trimesh
 from scipy.spatial import cKDTree
 
-from ..body import JOINT_INDEX
+from ..body import JOINT_INDEX, skinning
 from ..garment_classes import LABELS
 from . import catalog
 from .bodies import sample_shape
@@ -151,9 +151,11 @@ def mirrored_shoe(shoe: Garment) -> Garment:
 
 
 def pose_garment(body, shape, pose, garment: Garment) -> Garment:
-    points = torch.as_tensor(garment.vertices, dtype=body.dtype)[None]
+    """The garment posed as the garment models pose theirs: its seams between limbs blended, not torn."""
     with torch.no_grad():
-        posed = body.pose_points(points, shape, pose, kind=garment.pose)[0].numpy().astype(np.float64)
+        canonical, maps = body.pose_maps(shape, pose, kind=garment.pose)
+    maps = skinning.surface_pose_maps(canonical[0], maps[0], garment.vertices, garment.faces)
+    posed = skinning.apply_affine(maps, garment.vertices)
     return Garment(garment.cls, garment.type, garment.params, posed, garment.faces, "posed")
 
 
