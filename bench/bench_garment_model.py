@@ -24,7 +24,7 @@ import torch
 import trimesh
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import write_result  # noqa: E402
+from common import machine, write_result  # noqa: E402
 
 from smplicit_fit import render  # noqa: E402
 from smplicit_fit.body import load_body_model  # noqa: E402
@@ -213,6 +213,7 @@ def main():
             entry["pc1_length_r"] = correlation(model, rows, "length")
         entry["seconds"] = time.perf_counter() - started
         entry["settings"] = {k: result[k] for k in ("per_type", "resolution", "random", "iterations")}
+        entry["machine"] = machine()
         result["classes"][cls] = entry
         s = entry["reconstruction"]
         print(f"{cls}: two-way {s['mean_two_way_mm']:.2f} mm (target {s['target_mm']}), genus match {s['genus_match']:.0%}, "
@@ -228,6 +229,7 @@ def merge_earlier(result):
             earlier = json.load(handle)
         for cls, entry in earlier.get("classes", {}).items():
             entry.setdefault("settings", {k: earlier.get(k) for k in ("per_type", "resolution", "random", "iterations")})
+            entry.setdefault("machine", earlier.get("machine"))
         result["classes"] = {**earlier.get("classes", {}), **result["classes"]}
     return result
 

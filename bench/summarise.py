@@ -83,7 +83,8 @@ def main():
             per_type = ", ".join(f"{t} {v:.2f}" for t, v in e["reconstruction"]["per_type_mm"].items())
             settings = e.get("settings", {})
             lines.append(f"- {cls} per type (mm): {per_type}; {settings.get('per_type')} held-out garments per type at "
-                         f"{settings.get('resolution')}³, {settings.get('iterations')} z steps; {settings.get('random')} random samples")
+                         f"{settings.get('resolution')}³, {settings.get('iterations')} z steps; {settings.get('random')} random samples; "
+                         f"on {describe(e.get('machine', model.get('machine')))}")
         lines.append("")
     training = load("train")
     if training:

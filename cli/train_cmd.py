@@ -12,6 +12,7 @@ from smplicit_fit.garment_classes import CLASSES
 from smplicit_fit.garments.precision import bf16_helps
 from smplicit_fit.garments.training import TrainingRecipe, make_training_garments, train
 from smplicit_fit.resources import recipe_path
+from smplicit_fit.wardrobe import catalog
 
 from .progress import Progress
 
@@ -32,6 +33,8 @@ def _make_data(recipe, folder, jobs, progress):
     wanted = {"class": recipe.cls, "garments": recipe.data.garments, "seed": recipe.data.seed, "per_body": recipe.data.per_body}
     if recipe.data.boundary_share:  # recorded only when used, so that folders made before it still count
         wanted["boundary_share"] = recipe.data.boundary_share
+    if recipe.data.boundary_types:
+        wanted["boundary_types"] = list(recipe.data.boundary_types)
     if recipe.body != "anny":
         wanted["body"] = recipe.body
     stamp = os.path.join(folder, "made-with.json")
@@ -55,6 +58,10 @@ def run(args):
     recipe = load_toml(args.config or recipe_path(f"train-{args.cls}.toml"), TrainingRecipe)
     if recipe.cls != args.cls:
         raise InputError(f"the recipe trains {recipe.cls!r}, not {args.cls!r}")
+    known = [t.name for t in catalog.CATALOG[recipe.cls]]
+    unknown = [t for t in recipe.data.boundary_types if t not in known]
+    if unknown:
+        raise InputError(f"data.boundary_types: {', '.join(unknown)} is not a {recipe.cls} type ({', '.join(known)})")
     recipe.body = load_body_model(args.body or recipe.body).name  # a checked spec, its path made absolute
     progress = Progress(args.quiet)
     if recipe.train.bf16 and args.device == "cpu" and not bf16_helps():

@@ -337,13 +337,14 @@ def test_shipped_weights_were_made_by_the_shipped_recipe(cls):
     """`make weights` re-makes the shipped models only if each carries the recipe file as it stands."""
     from dataclasses import asdict
 
-    from smplicit_fit.config import load_toml
+    from smplicit_fit.config import from_dict, load_toml
     from smplicit_fit.garments.training import TrainingRecipe
     from smplicit_fit.resources import recipe_path
 
     recipe = asdict(load_toml(recipe_path(f"train-{cls}.toml"), TrainingRecipe))
     config = load_garment_model(cls).config
-    assert config["recipe"] == recipe and config["seed"] == 0
+    # Read as a recipe, so that a key added since (at its default, which keeps the old behaviour) counts.
+    assert asdict(from_dict(TrainingRecipe, config["recipe"])) == recipe and config["seed"] == 0
     assert config["iterations"] == recipe["train"]["iterations"]
     assert config["training_garments"] == recipe["data"]["garments"]
 
@@ -381,8 +382,8 @@ def test_a_posed_skirt_keeps_its_midline_closed(anny_body):
     assert np.median(moved) < 1e-6 and np.mean(moved > 1e-3) < 0.1  # measured 0.063
 
 
-@pytest.mark.xfail(strict=True, reason="the shipped upper model does not open the jacket front")
 def test_jacket_prototype_has_its_front_opening(anny_body):
+    """The upper recipe's edge samples on jackets open its front (closed without them: genus 3)."""
     model = load_garment_model("upper")
     mesh = garment_mesh(model, anny_body, anny_body.default_shape(), torch.as_tensor(model.latent.prototypes["jacket"]), resolution=128)
     assert shell_genus(mesh.vertices, mesh.faces) == SHELL_GENUS["upper"]["jacket"]
@@ -430,3 +431,14 @@ def test_train_says_when_its_bfloat16_is_emulated(tmp_path, monkeypatch, capsys,
     said = capsys.readouterr().err
     assert ("emulates" in said) == (not hardware)
     assert GarmentModel.load(str(tmp_path / "run" / "shoes.pt")).config["recipe"]["train"]["bf16"]
+
+
+def test_train_refuses_boundary_samples_for_a_type_the_class_has_not(tmp_path, capsys):
+    from cli.main import main
+
+    recipe = tmp_path / "edges.toml"
+    recipe.write_text('cls = "shoes"\n[data]\ngarments = 2\nboundary_share = 0.3\nboundary_types = ["jacket"]\n')
+    assert main(["train", "shoes", "--config", str(recipe), "--out", str(tmp_path / "run"), "--quiet"]) == 1
+    error = capsys.readouterr().err.strip()
+    assert len(error.splitlines()) == 1 and "jacket" in error and "sneaker" in error
+    assert not (tmp_path / "run").exists()

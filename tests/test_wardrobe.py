@@ -163,6 +163,40 @@ def test_generation_is_deterministic(tmp_path):
     assert [s["class"] for s in index["samples"]] == ["shoes", "hair", "shoes"]
 
 
+def test_boundary_share_goes_to_the_named_types_only(tmp_path):
+    """A recipe's boundary samples for one type (a jacket's front) leave every other garment's data as it was."""
+    plain, edged = tmp_path / "plain", tmp_path / "edged"
+    first = dataset.generate_garments(str(plain), 2, ["shoes", "hair"], seed=7, jobs=1, n_points=2000)
+    named = first[0]["type"]
+    dataset.generate_garments(str(edged), 2, ["shoes", "hair"], seed=7, jobs=1, n_points=2000, boundary_share=0.3,
+                              boundary_types=[named])
+    same = [(plain / e["file"]).read_bytes() == (edged / e["file"]).read_bytes() for e in first]
+    assert same == [False, True], (named, first[1]["type"])
+    assert json.loads((edged / "index.json").read_text())["boundary_types"] == [named]
+
+
+def test_scan_garments_are_posed_without_tearing(context, garments, anny_body):
+    """The scans' garments are posed as the garment models pose theirs: a long skirt's midline between the
+    legs, torn open by nearest-vertex skinning alone (measured 183 edges past 2x, up to 12.6x), stays closed
+    (max 1.42x), and the skirt elsewhere moves as before."""
+    import trimesh
+
+    skirt = garments[("skirt", "long")]
+    pose = anny_body.pose_preset("a_pose", context.shape)
+    posed = scans.pose_garment(anny_body, context.shape, pose, skirt).vertices
+    with torch.no_grad():
+        nearest = anny_body.pose_points(torch.as_tensor(skirt.vertices, dtype=anny_body.dtype)[None], context.shape,
+                                        pose, kind=skirt.pose)[0].numpy()
+    edges = trimesh.Trimesh(skirt.vertices, skirt.faces, process=False).edges_unique
+    length = np.linalg.norm(skirt.vertices[edges[:, 0]] - skirt.vertices[edges[:, 1]], axis=1)
+
+    def stretch(v):
+        return np.linalg.norm(v[edges[:, 0]] - v[edges[:, 1]], axis=1) / length
+
+    assert np.sum(stretch(nearest) > 2) > 20 and stretch(posed).max() < 2
+    assert np.median(np.linalg.norm(posed - nearest, axis=1)) < 1e-6
+
+
 def test_occlusion_map_follows_coverage(context, garments):
     short = garments[("pants", "shorts")]
     long = garments[("pants", "trousers")]

@@ -31,6 +31,7 @@ class DataConfig:
     per_body: int = 8
     points: int = 50_000
     boundary_share: float = 0.0  # share of distance samples around the garments' open edges
+    boundary_types: list[str] = field(default_factory=list)  # the garment types that share is for (empty: all)
 
 
 @dataclass
@@ -65,6 +66,7 @@ def make_training_garments(recipe: TrainingRecipe, folder: str, jobs: int = 2, o
     return dataset.generate_garments(
         folder, data.garments, [recipe.cls], seed=data.seed, jobs=jobs, garments_per_body=data.per_body,
         n_points=data.points, body_spec=recipe.body, on_progress=on_progress, boundary_share=data.boundary_share,
+        boundary_types=data.boundary_types,
     )
 
 

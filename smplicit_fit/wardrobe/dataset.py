@@ -97,14 +97,15 @@ def sample_arrays(ctx: BodyContext, garment: Garment, rng, n_points=SAMPLE_POINT
 
 
 def _work_on_body(task):
-    body_spec, seed, body_index, jobs, out_dir, n_points, boundary_share = task
+    body_spec, seed, body_index, jobs, out_dir, n_points, boundary_share, boundary_types = task
     torch.set_num_threads(1)
     body_model = load_body_model(body_spec)
     ctx = body_for(body_model, seed, body_index)
     entries = []
     for job in jobs:
         garment, rng = make_garment(ctx, job, seed)
-        arrays = sample_arrays(ctx, garment, rng, n_points, boundary_share)
+        share = boundary_share if not boundary_types or garment.type in boundary_types else 0.0
+        arrays = sample_arrays(ctx, garment, rng, n_points, share)
         name = f"{job.cls}/{job.index:05d}.npz"
         storage.write_npz(os.path.join(out_dir, name), arrays)
         entries.append(
@@ -154,17 +155,18 @@ def plan(n: int, classes, garments_per_body: int):
 
 def generate_garments(
     out_dir, n, classes, seed=0, jobs=2, garments_per_body=8, n_points=SAMPLE_POINTS, body_spec="anny", on_progress=None,
-    boundary_share=0.0,
+    boundary_share=0.0, boundary_types=(),
 ):
     """Write n garment samples under out_dir/<class>/ and an index.json; returns the index entries.
 
     boundary_share: the share of distance samples drawn around the garments' open edges (see
-    `samples.distance_samples`)."""
+    `samples.distance_samples`), for the garment types in boundary_types (empty: every type)."""
     for cls in classes:
         if cls not in catalog.CATALOG:
             raise ValueError(f"unknown garment class {cls!r}; expected some of {list(catalog.CATALOG)}")
         os.makedirs(os.path.join(out_dir, cls), exist_ok=True)
-    tasks = [(body_spec, seed, b, js, out_dir, n_points, boundary_share) for b, js in sorted(plan(n, classes, garments_per_body).items())]
+    boundary_types = tuple(boundary_types)
+    tasks = [(body_spec, seed, b, js, out_dir, n_points, boundary_share, boundary_types) for b, js in sorted(plan(n, classes, garments_per_body).items())]
     entries = []
     for result in parallel_map(_work_on_body, tasks, jobs):
         entries.extend(result)
@@ -173,5 +175,5 @@ def generate_garments(
     entries.sort(key=lambda e: e["index"])
     with open(os.path.join(out_dir, "index.json"), "w") as handle:
         json.dump({"seed": seed, "classes": list(classes), "garments_per_body": garments_per_body,
-                   "boundary_share": boundary_share, "samples": entries}, handle, indent=1)
+                   "boundary_share": boundary_share, "boundary_types": list(boundary_types), "samples": entries}, handle, indent=1)
     return entries
