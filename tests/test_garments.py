@@ -12,6 +12,8 @@ from smplicit_fit.garments.model import GarmentModel, LatentSpace, load_garment_
 from smplicit_fit.garments.network import CutEncoder, GarmentDecoder
 from smplicit_fit.wardrobe.mesh_ops import euler_characteristic, shell_genus
 
+from .mesh_checks import edge_stretch
+
 # Genus of the thin closed shell marching cubes makes around each type: its boundary loops - 1.
 SHELL_GENUS = {
     "upper": {"tank": 3, "tshirt": 3, "longsleeve": 3, "hoodie": 3, "jacket": 2},
@@ -357,12 +359,6 @@ def test_shipped_cut_codes_vary_across_training_garments(cls):
     assert spread.min() > 0.02, f"{cls}: z_cut spread {np.round(spread, 4)}"
 
 
-def _edge_stretch(canonical, posed, faces):
-    edges = trimesh.Trimesh(canonical, faces, process=False).edges_unique
-    return np.linalg.norm(posed[edges[:, 0]] - posed[edges[:, 1]], axis=1) / np.linalg.norm(
-        canonical[edges[:, 0]] - canonical[edges[:, 1]], axis=1)
-
-
 def test_a_posed_skirt_keeps_its_midline_closed(anny_body):
     """With its nearest body vertex's skinning alone, each half of a skirt's midline follows its own leg and
     the skirt tears from hip to hem when the legs move from A* to A (the long prototype at 128^3: 284 edges
@@ -376,8 +372,8 @@ def test_a_posed_skirt_keeps_its_midline_closed(anny_body):
         nearest = anny_body.pose_points(torch.as_tensor(mesh.vertices, dtype=anny_body.dtype)[None], shape, pose,
                                         kind=model.pose_kind)[0].numpy()
     posed = pose_mesh(model, anny_body, mesh, shape, pose).vertices
-    assert np.sum(_edge_stretch(mesh.vertices, nearest, mesh.faces) > 2) > 100  # the tear
-    assert _edge_stretch(mesh.vertices, posed, mesh.faces).max() < 2
+    assert np.sum(edge_stretch(mesh.vertices, nearest, mesh.faces) > 2) > 100  # the tear
+    assert edge_stretch(mesh.vertices, posed, mesh.faces).max() < 2
     moved = np.linalg.norm(posed - nearest, axis=1)
     assert np.median(moved) < 1e-6 and np.mean(moved > 1e-3) < 0.1  # measured 0.063
 

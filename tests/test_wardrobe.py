@@ -15,6 +15,8 @@ from smplicit_fit.wardrobe.fields import MeshDistance
 from smplicit_fit.wardrobe.garment import EXPECTED_LOOPS, Garment
 from smplicit_fit.wardrobe.scan_folder import read_truth, write_scan_folder
 
+from .mesh_checks import edge_stretch
+
 ALL_TYPES = [(entry.cls, entry.name) for entries in catalog.CATALOG.values() for entry in entries]
 
 
@@ -179,21 +181,14 @@ def test_scan_garments_are_posed_without_tearing(context, garments, anny_body):
     """The scans' garments are posed as the garment models pose theirs: a long skirt's midline between the
     legs, torn open by nearest-vertex skinning alone (measured 183 edges past 2x, up to 12.6x), stays closed
     (max 1.42x), and the skirt elsewhere moves as before."""
-    import trimesh
-
     skirt = garments[("skirt", "long")]
     pose = anny_body.pose_preset("a_pose", context.shape)
     posed = scans.pose_garment(anny_body, context.shape, pose, skirt).vertices
     with torch.no_grad():
         nearest = anny_body.pose_points(torch.as_tensor(skirt.vertices, dtype=anny_body.dtype)[None], context.shape,
                                         pose, kind=skirt.pose)[0].numpy()
-    edges = trimesh.Trimesh(skirt.vertices, skirt.faces, process=False).edges_unique
-    length = np.linalg.norm(skirt.vertices[edges[:, 0]] - skirt.vertices[edges[:, 1]], axis=1)
-
-    def stretch(v):
-        return np.linalg.norm(v[edges[:, 0]] - v[edges[:, 1]], axis=1) / length
-
-    assert np.sum(stretch(nearest) > 2) > 20 and stretch(posed).max() < 2
+    assert np.sum(edge_stretch(skirt.vertices, nearest, skirt.faces) > 2) > 20
+    assert edge_stretch(skirt.vertices, posed, skirt.faces).max() < 2
     assert np.median(np.linalg.norm(posed - nearest, axis=1)) < 1e-6
 
 

@@ -137,6 +137,14 @@ class BodyModel(torch.nn.Module):
         canonical, _, maps = self._canonical_to_posed(shape, pose, transl, kind)
         return skinning.pose_with_nearest_vertex(points_canonical, canonical.vertices, maps)
 
+    def surface_pose_maps(self, vertices: np.ndarray, faces: np.ndarray, shape, pose, transl=None,
+                          kind: str = "t_pose") -> np.ndarray:
+        """Maps (V, 3, 4) that pose a canonical surface (a garment) from the canonical pose `kind`: each
+        vertex its nearest body vertex's, blended where that would tear the surface (`skinning.surface_pose_maps`)."""
+        with torch.no_grad():
+            canonical, maps = self.pose_maps(shape, pose, transl, kind)
+        return skinning.surface_pose_maps(canonical[0], maps[0], vertices, faces)
+
     def unpose_points(self, points_posed, shape, pose, transl=None, kind: str = "t_pose", posed=None, canonical=None):
         """Inverse of `pose_points`: posed points (B, N, 3) -> the canonical pose `kind`. posed, canonical: this
         body's forward(shape, pose, transl) and canonical_output(shape, kind), where the caller has them already."""

@@ -107,9 +107,7 @@ def garment_pose_maps(model: GarmentModel, body, mesh: GarmentMesh, shape, pose,
 
     Each vertex takes the skinning of its nearest body vertex (paper Sec. 3.5), averaged along the seams
     where that would tear the garment (`skinning.surface_pose_maps`)."""
-    with torch.no_grad():
-        canonical, maps = body.pose_maps(shape, pose, transl, model.pose_kind)
-    return skinning.surface_pose_maps(canonical[0], maps[0], mesh.vertices, mesh.faces)
+    return body.surface_pose_maps(mesh.vertices, mesh.faces, shape, pose, transl, model.pose_kind)
 
 
 def pose_mesh(model: GarmentModel, body, mesh: GarmentMesh, shape, pose, transl=None) -> GarmentMesh:

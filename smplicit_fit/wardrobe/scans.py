@@ -152,9 +152,7 @@ def mirrored_shoe(shoe: Garment) -> Garment:
 
 def pose_garment(body, shape, pose, garment: Garment) -> Garment:
     """The garment posed as the garment models pose theirs: its seams between limbs blended, not torn."""
-    with torch.no_grad():
-        canonical, maps = body.pose_maps(shape, pose, kind=garment.pose)
-    maps = skinning.surface_pose_maps(canonical[0], maps[0], garment.vertices, garment.faces)
+    maps = body.surface_pose_maps(garment.vertices, garment.faces, shape, pose, kind=garment.pose)
     posed = skinning.apply_affine(maps, garment.vertices)
     return Garment(garment.cls, garment.type, garment.params, posed, garment.faces, "posed")
 
