@@ -13,6 +13,7 @@ import torch
 
 from smplicit_fit.fitting.fit import fit_scan
 from smplicit_fit.fitting.recipe import load_recipe
+from smplicit_fit.garments import precision
 from smplicit_fit.garments.generate import GarmentMesh, pose_mesh
 from smplicit_fit.garments.model import load_garment_model
 from smplicit_fit.outfit import Outfit, validate_folder
@@ -41,6 +42,19 @@ def fitted(scan_folder):
 def test_each_garment_error_falls_well_below_its_start(fitted):
     assert {g.cls for g in fitted.garments} == {"upper", "pants"}
     for garment in fitted.garments:
+        m = garment.metrics
+        assert m["surface_mm_end"] < 0.7 * m["surface_mm_start"], (garment.cls, m)
+        assert m["scan_to_garment_mm"] < 25.0
+
+
+def test_garment_networks_in_bfloat16_fit_as_well(scan_folder, monkeypatch):
+    """Where the CPU has bfloat16 in hardware the garment networks run under its autocast (precision.py),
+    here forced on any CPU: the body stays float32 in both garment stages (with the body still and free), and
+    the fit is as good."""
+    monkeypatch.setattr(precision, "bf16_helps", lambda: True)
+    outfit = fit_scan(str(scan_folder / "scan.ply"), recipe=TINY, seed=0)
+    assert {g.cls for g in outfit.garments} == {"upper", "pants"}
+    for garment in outfit.garments:
         m = garment.metrics
         assert m["surface_mm_end"] < 0.7 * m["surface_mm_start"], (garment.cls, m)
         assert m["scan_to_garment_mm"] < 25.0

@@ -181,12 +181,15 @@ def run_garments(stage: Stage, state, target, context, progress=None) -> StageRe
         samples[cls] = GarmentSamples(target, cls, rng, context.recipe.free_space_ratio)
     features = {}
     if not body_free:
-        with torch.no_grad(), parametrize.cached(), network_precision():
+        with torch.no_grad(), parametrize.cached():
             shape, pose = state.shape(), state.pose()
             for cls, model in context.models.items():
+                # The body stays out of the autocast: its vertices would come out in bfloat16, millimetres off
+                # and not convertible for the nearest-vertex search.
                 surface, free = samples[cls].unpose(body, shape, pose, state.translation, model.pose_kind)
                 points = torch.cat([surface, free]).float()[None]
-                features[cls] = model.point_features(points, body, shape)[0]
+                with network_precision():
+                    features[cls] = model.point_features(points, body, shape)[0]
     per_garment = max(100, stage.points)
     skin_terms = {k: v for k, v in stage.weights.items() if k in ("skin", "inside")}
 
