@@ -10,9 +10,11 @@ import time
 import numpy as np
 import pytest
 import torch
+import trimesh
 
 from smplicit_fit.fitting.fit import fit_scan
 from smplicit_fit.fitting.recipe import load_recipe
+from smplicit_fit.garment_classes import LABELS
 from smplicit_fit.garments import precision
 from smplicit_fit.garments.generate import GarmentMesh, pose_mesh
 from smplicit_fit.garments.model import load_garment_model
@@ -165,3 +167,32 @@ def test_cli_fit_writes_an_outfit(scan_folder, tmp_path):
     assert "preview.png" in result.stdout
     for name in ("body.ply", "upper.ply", "pants.ply", "avatar.glb", "canonical/upper.ply", "labels.npy"):
         assert (out / name).exists(), name
+
+
+def _bare_chest(scan):
+    """Points and normals of the bare chest that an open jacket shows: skin of the scan facing forward, within
+    4 cm of the body's midline, between 5 cm above the jacket's hem and 15 cm below its top."""
+    mesh = trimesh.Trimesh(scan.vertices, scan.faces, process=False)
+    jacket = np.concatenate([g.vertices for g in scan.garments if g.cls == "upper"])
+    y = scan.vertices[:, 1]
+    chest = ((scan.labels == LABELS["skin"]) & (mesh.vertex_normals[:, 2] > 0.7)
+             & (np.abs(scan.vertices[:, 0] - np.median(scan.body_vertices[:, 0])) < 0.04)
+             & (y > jacket[:, 1].min() + 0.05) & (y < jacket[:, 1].max() - 0.15))
+    return scan.vertices[chest], mesh.vertex_normals[chest]
+
+
+def test_an_open_jacket_is_fitted_open(anny_body, tmp_path):
+    """An open jacket over a bare chest is fitted open: few rays out of the chest between its fronts meet the
+    fitted garment within 8 cm (the false-cloth term: 1 %; without it, all of them)."""
+    scan = scans.make_scan(anny_body, np.random.default_rng(52), OPTIONS)
+    assert [g["type"] for g in scan.outfit if g["class"] == "upper"] == ["jacket"]
+    points, normals = _bare_chest(scan)
+    assert len(points) > 50
+    write_scan_folder(tmp_path / "scan_000", scan, anny_body.name, seed=[52])
+    fitted = fit_scan(str(tmp_path / "scan_000" / "scan.ply"), recipe=TINY, seed=0)
+    upper = next(g for g in fitted.garments if g.cls == "upper")
+    rays = trimesh.Trimesh(upper.vertices, upper.faces, process=False).ray
+    hits, ray_index, _ = rays.intersects_location(points + 0.005 * normals, normals, multiple_hits=False)
+    near = np.linalg.norm(hits - points[ray_index], axis=1) < 0.08
+    covered = len(np.unique(ray_index[near])) / len(points)
+    assert covered < 0.15, covered

@@ -100,3 +100,58 @@ def test_free_space_beside_short_sleeves_reaches_out_to_the_hands():
     forearms = np.abs(samples[:, 0]) > 0.55
     assert forearms.sum() > 100 and (np.abs(samples[:, 0]) > 0.7).sum() > 30
     assert np.all(distance[forearms] == D_MAX["upper"])
+
+
+def test_seen_through_samples_lie_in_front_of_bare_skin_only():
+    """Bare skin (the plane z = 0, normals +z) between the two fronts of an open jacket (|x| > 5 cm) and
+    trousers below it: the samples start from the skin only, at least 1 cm in front of it (3 cm at the median:
+    where a closing film of cloth would be), with their distance to the jacket's points."""
+    from smplicit_fit.garment_classes import LABELS
+
+    rng = np.random.default_rng(0)
+    points = np.column_stack([rng.uniform(-0.2, 0.2, 4000), rng.uniform(-0.3, 0.5, 4000), rng.uniform(-1e-3, 1e-3, 4000)])
+    labels = np.where(np.abs(points[:, 0]) > 0.05, LABELS["upper"], LABELS["skin"]).astype(np.uint8)
+    labels[points[:, 1] < 0.0] = LABELS["pants"]
+    target = _labelled_target(points, labels)
+    samples, distance = target.seen_through_samples("upper", 2000, rng)
+    assert len(samples) == 2000
+    nearest = target.tree.query(samples * [1, 1, 0])[1]  # the scan point each lies in front of
+    assert np.all(labels[nearest] == LABELS["skin"])
+    assert samples[:, 2].min() >= 0.01 - 1e-3 and 0.02 < np.median(samples[:, 2]) < 0.04
+    gap = np.abs(samples[:, 0]) < 0.02
+    assert gap.sum() > 300 and np.all(distance[gap] > 0.03)  # at least the 3 cm to the nearer front
+    assert len(target.seen_through_samples("hair", 100, rng)[0]) == 0  # no hair scanned: nothing to say
+
+
+def test_false_cloth_counts_only_a_shell_where_the_garment_is_known_absent():
+    """The hinge counts samples far from the garment (scan distance above 3 t_d) that the field puts inside
+    the shell (below 2 t_d), by how deep, averaged over the far samples; raising the field there lowers it."""
+    from smplicit_fit.fitting.losses import false_cloth
+
+    threshold = 0.003
+    predicted = torch.tensor([0.001, 0.001, 0.010, 0.001], requires_grad=True)
+    distance = torch.tensor([0.002, 0.050, 0.050, 0.008])  # near the garment, far (shell), far (no shell), near
+    value = false_cloth(predicted, distance, threshold)
+    assert abs(float(value) - 1000 * (2 * threshold - 0.001) / 2) < 1e-4
+    value.backward()
+    assert predicted.grad[1] < 0 and predicted.grad[0] == 0 and predicted.grad[2] == 0 and predicted.grad[3] == 0
+    none_far = false_cloth(predicted, torch.full((4,), 0.005), threshold)
+    assert float(none_far) == 0.0 and none_far.requires_grad
+
+
+def test_garment_samples_without_the_seen_ones_are_drawn_as_before():
+    """A stage without the false-cloth term draws exactly the surface and free-space samples it drew before
+    the term existed: the seen samples come from their own generator."""
+    from smplicit_fit.fitting.stages import GarmentSamples
+    from smplicit_fit.garment_classes import LABELS
+
+    rng = np.random.default_rng(1)
+    points = np.column_stack([rng.uniform(-0.2, 0.2, 3000), rng.uniform(0.0, 0.5, 3000), rng.uniform(-1e-3, 1e-3, 3000)])
+    labels = np.where(np.abs(points[:, 0]) > 0.05, LABELS["upper"], LABELS["skin"]).astype(np.uint8)
+    target = _labelled_target(points, labels)
+    first, second = np.random.default_rng(5), np.random.default_rng(5)
+    plain = GarmentSamples(target, "upper", first, 1.0)
+    with_seen = GarmentSamples(target, "upper", second, 1.0, seen_rng=np.random.default_rng(6))
+    assert np.array_equal(plain.surface, with_seen.surface) and np.array_equal(plain.free, with_seen.free)
+    assert np.array_equal(first.integers(0, 1 << 30, 8), second.integers(0, 1 << 30, 8))  # the stage's draws go on alike
+    assert len(plain.seen) == 0 and len(with_seen.seen) == len(with_seen.free)

@@ -5,7 +5,8 @@ Body (clothing-aware Chamfer): skin points attract the body closely; the body mu
 where clothes cover it; garment points pull the body only weakly (clothes sit near, not on, the body);
 joints when given; the pose prior; a weak shape prior.
 Garments (Eq. 5): C(P_beta(unposed q), z) = d(q) for scan points of the garment (d = 0) and free-space
-samples around them; a Mahalanobis prior on z from the stored latent statistics.
+samples around them; no garment shell in the space in front of bare skin (`false_cloth`); a Mahalanobis
+prior on z from the stored latent statistics.
 """
 import numpy as np
 import torch
@@ -15,6 +16,11 @@ from ..garment_classes import LABELS
 
 ROBUST_SCALE = 0.03  # metres: residuals beyond this count less (Geman-McClure)
 CM2 = 1e4  # m^2 -> cm^2
+# false_cloth, in units of the class's threshold t_d: samples farther than ABSENT from the scanned garment
+# count, and the field must stay above SHELL there. Past 3 t_d (10 mm for tops) the hems, cuffs and
+# necklines near the bare skin are not counted.
+FALSE_CLOTH_ABSENT = 3.0
+FALSE_CLOTH_SHELL = 2.0
 
 
 def geman_mcclure(residual: torch.Tensor, scale: float = ROBUST_SCALE) -> torch.Tensor:
@@ -101,6 +107,19 @@ def weighted_sum(terms: dict, weights: dict) -> torch.Tensor:
         part = weights.get(name, 0.0) * value
         total = part if total is None else total + part
     return total if total is not None else torch.zeros(())
+
+
+def false_cloth(predicted: torch.Tensor, distance: torch.Tensor, threshold: float) -> torch.Tensor:
+    """Mean depth (mm) by which the garment's shell (field below 2 t_d) reaches samples that lie well away
+    from the scanned garment (scan distance above 3 t_d), over those samples.
+
+    The L1 free-space term cannot open a jacket over a bare chest: a closing film across the gap costs it
+    only the few samples within millimetres of the film, no more than a field a little too low anywhere
+    else. This hinge counts only what the extraction would turn into cloth."""
+    absent = distance > FALSE_CLOTH_ABSENT * threshold
+    if not bool(absent.any()):
+        return predicted.sum() * 0.0
+    return 1000 * torch.relu(FALSE_CLOTH_SHELL * threshold - predicted[absent]).mean()
 
 
 def latent_prior(model, z: torch.Tensor) -> torch.Tensor:

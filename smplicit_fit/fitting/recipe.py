@@ -14,7 +14,7 @@ from ..resources import recipe_path
 STAGE_KINDS = ("global", "body", "segment", "garments")
 FREE_PARAMETERS = ("orientation", "translation", "shape", "pose", "z")
 BODY_TERMS = ("skin", "inside", "garment_attract", "coverage", "joints", "pose_prior", "shape_prior")
-GARMENT_TERMS = ("surface", "free_space", "latent", "pose_prior", "skin", "inside")
+GARMENT_TERMS = ("surface", "free_space", "false_cloth", "latent", "pose_prior", "skin", "inside")
 SCHEDULES = ("constant", "linear", "cosine")
 
 

@@ -143,24 +143,33 @@ def turn_round(state) -> None:
 
 
 class GarmentSamples:
-    """Per garment: scan points of its class (d = 0) and free-space samples (d from the scan), drawn once."""
+    """Per garment: scan points of its class (d = 0), free-space samples (d from the scan) and, given
+    `seen_rng`, as many samples in front of bare skin (`seen`, for the false-cloth term), drawn once.
 
-    def __init__(self, target, cls, rng, ratio, limit=30000):
+    The seen samples come from their own generator, so that a stage without that term draws exactly what
+    it drew before the term existed."""
+
+    def __init__(self, target, cls, rng, ratio, limit=30000, seen_rng=None):
         surface = target.class_points(cls)
         if len(surface) > limit:
             surface = surface[rng.choice(len(surface), limit, replace=False)]
         self.surface = target.points[surface]
         self.free, self.free_distance = target.free_space_samples(cls, int(len(self.surface) * ratio) + 1, rng)
+        self.seen, self.seen_distance = np.zeros((0, 3)), np.zeros(0)
+        if seen_rng is not None:
+            self.seen, self.seen_distance = target.seen_through_samples(cls, len(self.free), seen_rng)
 
     def unpose(self, body, shape, pose, translation, kind):
-        points = np.concatenate([self.surface, self.free])
+        """The surface, free-space and seen samples unposed."""
+        points = np.concatenate([self.surface, self.free, self.seen])
         unposed = body.unpose_points(torch.as_tensor(points, dtype=body.dtype)[None], shape, pose, translation, kind=kind)[0]
-        return unposed[: len(self.surface)], unposed[len(self.surface) :]
+        ends = np.cumsum([len(self.surface), len(self.free)])
+        return unposed[: ends[0]], unposed[ends[0] : ends[1]], unposed[ends[1] :]
 
     def canonical_targets(self, body, shape, pose, translation, kind):
         """All samples unposed (N, 3) float32 with the distances (N,) the garment should have there."""
         with torch.no_grad():
-            surface, free = self.unpose(body, shape, pose, translation, kind)
+            surface, free, _ = self.unpose(body, shape, pose, translation, kind)
         distances = torch.cat([torch.zeros(len(surface)), torch.as_tensor(self.free_distance, dtype=torch.float32)])
         return torch.cat([surface, free]).float(), distances
 
@@ -176,9 +185,10 @@ def run_garments(stage: Stage, state, target, context, progress=None) -> StageRe
     groups = state.param_groups(stage.free, stage.lr)
     body_free = any(name in stage.free for name in ("orientation", "translation", "shape", "pose"))
     rng = np.random.default_rng([context.seed, 8, len(context.reports)])
+    seen_rng = np.random.default_rng([context.seed, 9, len(context.reports)]) if stage.weights.get("false_cloth") else None
     samples = {}
     for cls, model in context.models.items():
-        samples[cls] = GarmentSamples(target, cls, rng, context.recipe.free_space_ratio)
+        samples[cls] = GarmentSamples(target, cls, rng, context.recipe.free_space_ratio, seen_rng=seen_rng)
     features = {}
     if not body_free:
         with torch.no_grad(), parametrize.cached():
@@ -186,8 +196,7 @@ def run_garments(stage: Stage, state, target, context, progress=None) -> StageRe
             for cls, model in context.models.items():
                 # The body stays out of the autocast: its vertices would come out in bfloat16, millimetres off
                 # and not convertible for the nearest-vertex search.
-                surface, free = samples[cls].unpose(body, shape, pose, state.translation, model.pose_kind)
-                points = torch.cat([surface, free]).float()[None]
+                points = torch.cat(samples[cls].unpose(body, shape, pose, state.translation, model.pose_kind)).float()[None]
                 with network_precision():
                     features[cls] = model.point_features(points, body, shape)[0]
     per_garment = max(100, stage.points)
@@ -197,35 +206,41 @@ def run_garments(stage: Stage, state, target, context, progress=None) -> StageRe
     for cls, model in context.models.items():
         by_kind.setdefault(model.pose_kind, []).append(cls)
 
+    seen_picks = np.random.default_rng([context.seed, 10, len(context.reports)])
+
     def draw():
-        """Indices of this iteration's surface and free-space samples, per garment."""
+        """Indices of this iteration's surface, free-space and seen samples, per garment."""
         picks = {}
         for cls, s in samples.items():
             picks[cls] = (rng.integers(0, len(s.surface), min(per_garment, len(s.surface))),
-                          rng.integers(0, max(1, len(s.free)), min(per_garment, max(1, len(s.free)))))
+                          rng.integers(0, max(1, len(s.free)), min(per_garment, max(1, len(s.free)))),
+                          seen_picks.integers(0, len(s.seen), min(per_garment, len(s.seen))) if len(s.seen) else
+                          np.zeros(0, np.int64))
         return picks
 
     def canonical_points(picks, shape, pose, posed, canonical):
-        """Per garment (surface, free) points in its canonical pose, unposed now: one unposing per canonical
-        pose for all its garments, all from the one posed body and its canonical bodies."""
+        """Per garment (surface, free, seen) points in its canonical pose, unposed now: one unposing per
+        canonical pose for all its garments, all from the one posed body and its canonical bodies."""
         out = {}
         for kind, classes in by_kind.items():
             chunks = []
             for cls in classes:
-                ps, pf = picks[cls]
-                chunks += [samples[cls].surface[ps], samples[cls].free[pf]]
+                ps, pf, pz = picks[cls]
+                chunks += [samples[cls].surface[ps], samples[cls].free[pf], samples[cls].seen[pz]]
             points = torch.as_tensor(np.concatenate(chunks), dtype=body.dtype)[None]
             unposed = body.unpose_points(points, shape, pose, state.translation, kind=kind, posed=posed,
                                          canonical=canonical[kind])[0].float()
             start = 0
             for cls in classes:
-                ns, nf = (len(p) for p in picks[cls])
-                out[cls] = (unposed[start : start + ns], unposed[start + ns : start + ns + nf])
-                start += ns + nf
+                ends = start + np.cumsum([len(p) for p in picks[cls]])
+                out[cls] = (unposed[start : ends[0]], unposed[ends[0] : ends[1]], unposed[ends[1] : ends[2]])
+                start = ends[2]
         return out
 
     def evaluate():
         terms = {"surface": 0.0, "free_space": 0.0, "latent": 0.0}
+        if seen_rng is not None:
+            terms["false_cloth"] = 0.0
         shape, pose = state.shape(), state.pose()
         picks = draw()
         if body_free:  # each body pose once per step, in one batch: the unposing and the encodings share them
@@ -233,19 +248,24 @@ def run_garments(stage: Stage, state, target, context, progress=None) -> StageRe
             points_of = canonical_points(picks, shape, pose, posed, canonical)
         for cls, model in context.models.items():
             z = state.codes[cls]
-            n_surface = len(picks[cls][0])
+            s, (ps, pf, pz) = samples[cls], picks[cls]
             with network_precision():
                 if body_free:
                     points = torch.cat(points_of[cls])[None]
                     clusters = model.clusters(body, shape, canonical=canonical[model.pose_kind])
                     predicted = model.garment_udf(points, body, shape.float(), z, clusters=clusters)[0].float()
                 else:
-                    rows = torch.as_tensor(np.concatenate([picks[cls][0], len(samples[cls].surface) + picks[cls][1]]))
+                    rows = torch.as_tensor(np.concatenate([ps, len(s.surface) + pf, len(s.surface) + len(s.free) + pz]))
                     predicted = model.udf_from_features(features[cls][rows][None], z)[0].float()
-            target_free = torch.as_tensor(samples[cls].free_distance[picks[cls][1]], dtype=torch.float32)
+            on_surface, free, seen = torch.split(predicted, [len(ps), len(pf), len(pz)])
+            target_free = torch.as_tensor(s.free_distance[pf], dtype=torch.float32)
             # In millimetres, so that recipe weights read naturally.
-            terms["surface"] = terms["surface"] + 1000 * predicted[:n_surface].abs().mean() / len(context.models)
-            terms["free_space"] = terms["free_space"] + 1000 * (predicted[n_surface:] - target_free).abs().mean() / len(context.models)
+            terms["surface"] = terms["surface"] + 1000 * on_surface.abs().mean() / len(context.models)
+            terms["free_space"] = terms["free_space"] + 1000 * (free - target_free).abs().mean() / len(context.models)
+            if len(pz):
+                seen_distance = torch.as_tensor(s.seen_distance[pz], dtype=torch.float32)
+                false_cloth = losses.false_cloth(seen, seen_distance, model.threshold)
+                terms["false_cloth"] = terms["false_cloth"] + false_cloth / len(context.models)
             terms["latent"] = terms["latent"] + losses.latent_prior(model, z) / len(context.models)
         if body_free:
             terms["pose_prior"] = body.prior(pose)[0] / pose.shape[1]

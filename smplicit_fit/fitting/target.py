@@ -97,18 +97,45 @@ class ScanTarget:
         if len(index) == 0:
             return np.zeros((0, 3)), np.zeros(0)
         scale = D_MAX[cls] / 0.1
-        lo, hi = self.points[index].min(0) - reach * scale, self.points[index].max(0) + reach * scale
-        if cls in LEG_CLASSES:
-            lo[1] = self.points[:, 1].min()
-        if cls in ARM_CLASSES:
-            lo[[0, 2]], hi[[0, 2]] = self.points[:, [0, 2]].min(0), self.points[:, [0, 2]].max(0)
-        others = np.nonzero((self.labels != LABELS[cls]) & np.all((self.points > lo) & (self.points < hi), axis=1))[0]
+        others = np.nonzero((self.labels != LABELS[cls]) & self._near_class(cls, reach))[0]
         n_else = int(round(count * elsewhere)) if len(others) else 0
         base = np.concatenate([self.points[index[rng.integers(0, len(index), count - n_else)]],
                                self.points[others[rng.integers(0, max(1, len(others)), n_else)]]])
         sigma = np.where(rng.random(count) < 0.5, sigmas[0], sigmas[1]) * scale
         sigma[count - n_else :] = sigmas[0] * scale
         samples = base + rng.normal(size=(count, 3)) * sigma[:, None]
+        distance, _ = self.class_tree(cls).query(samples, workers=-1)
+        return samples, np.minimum(distance, D_MAX[cls])
+
+    def _near_class(self, cls: str, reach: float) -> np.ndarray:
+        """Which scan points lie within `reach` of the class's bounds (to the soles below leg garments, out to
+        the hands beside upper ones): the region where the class's absence is informative."""
+        index = self.class_points(cls)
+        scale = D_MAX[cls] / 0.1
+        lo, hi = self.points[index].min(0) - reach * scale, self.points[index].max(0) + reach * scale
+        if cls in LEG_CLASSES:
+            lo[1] = self.points[:, 1].min()
+        if cls in ARM_CLASSES:
+            lo[[0, 2]], hi[[0, 2]] = self.points[:, [0, 2]].min(0), self.points[:, [0, 2]].max(0)
+        return np.all((self.points > lo) & (self.points < hi), axis=1)
+
+    def seen_through_samples(self, cls: str, count: int, rng: np.random.Generator, depth=0.01, outwards=0.03,
+                             reach=0.15):
+        """Points in front of bare skin near the class, `depth` plus a half-normal of scale `outwards` out
+        along the skin's normals, with their distance to the class's scan points (clipped at d_max).
+
+        The scanner saw the skin through them, so no garment lies there: where a jacket hangs open over a
+        bare chest, its closing film would lie a few centimetres in front of the skin, where the free-space
+        samples around the scan's surfaces seldom fall."""
+        if len(self.class_points(cls)) == 0 or count == 0:
+            return np.zeros((0, 3)), np.zeros(0)
+        skin = np.nonzero((self.labels == LABELS["skin"]) & self._near_class(cls, reach))[0]
+        if len(skin) == 0:
+            return np.zeros((0, 3)), np.zeros(0)
+        scale = D_MAX[cls] / 0.1
+        base = skin[rng.integers(0, len(skin), count)]
+        offset = (depth + np.abs(rng.normal(size=count)) * outwards) * scale
+        samples = self.points[base] + self.normals[base] * offset[:, None]
         distance, _ = self.class_tree(cls).query(samples, workers=-1)
         return samples, np.minimum(distance, D_MAX[cls])
 
