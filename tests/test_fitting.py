@@ -41,12 +41,17 @@ def fitted(scan_folder):
     return fit_scan(str(scan_folder / "scan.ply"), recipe=TINY, seed=0)
 
 
-def test_each_garment_error_falls_well_below_its_start(fitted):
-    assert {g.cls for g in fitted.garments} == {"upper", "pants"}
-    for garment in fitted.garments:
+def _assert_both_garments_fitted(outfit):
+    """Upper and pants, each garment's error well below its start and the scan near its surface."""
+    assert {g.cls for g in outfit.garments} == {"upper", "pants"}
+    for garment in outfit.garments:
         m = garment.metrics
         assert m["surface_mm_end"] < 0.7 * m["surface_mm_start"], (garment.cls, m)
         assert m["scan_to_garment_mm"] < 25.0
+
+
+def test_each_garment_error_falls_well_below_its_start(fitted):
+    _assert_both_garments_fitted(fitted)
 
 
 def test_garment_networks_in_bfloat16_fit_as_well(scan_folder, monkeypatch):
@@ -54,12 +59,7 @@ def test_garment_networks_in_bfloat16_fit_as_well(scan_folder, monkeypatch):
     here forced on any CPU: the body stays float32 in both garment stages (with the body still and free), and
     the fit is as good."""
     monkeypatch.setattr(precision, "bf16_helps", lambda: True)
-    outfit = fit_scan(str(scan_folder / "scan.ply"), recipe=TINY, seed=0)
-    assert {g.cls for g in outfit.garments} == {"upper", "pants"}
-    for garment in outfit.garments:
-        m = garment.metrics
-        assert m["surface_mm_end"] < 0.7 * m["surface_mm_start"], (garment.cls, m)
-        assert m["scan_to_garment_mm"] < 25.0
+    _assert_both_garments_fitted(fit_scan(str(scan_folder / "scan.ply"), recipe=TINY, seed=0))
 
 
 def test_outfit_folder_validates_and_reloads(fitted, scan_folder, tmp_path):
