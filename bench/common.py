@@ -1,39 +1,18 @@
 """Shared helpers for benchmark scripts: timing medians, machine description, JSON output."""
 import json
 import os
-import platform
 import statistics
 import sys
 import time
 
-import torch
-
-
-def cpu_model() -> str:
-    try:
-        with open("/proc/cpuinfo") as handle:
-            for line in handle:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
-
 
 def machine():
-    """What the numbers depend on. bf16_hardware: the garment networks run in bfloat16 (AMX or AVX-512
-    BF16); without it they run in float32, several times slower, and every fit takes longer."""
-    from smplicit_fit.garments.precision import bf16_helps
+    """What the numbers depend on (`smplicit_fit.bench.machine`). bf16_hardware: the garment networks run in
+    bfloat16 (AMX or AVX-512 BF16); without it they run in float32, several times slower, and every fit
+    takes longer."""
+    from smplicit_fit.bench.machine import describe_machine
 
-    return {
-        "python": platform.python_version(),
-        "torch": torch.__version__,
-        "threads": torch.get_num_threads(),
-        "cpu_count": os.cpu_count(),
-        "processor": platform.processor() or platform.machine(),
-        "cpu_model": cpu_model(),
-        "bf16_hardware": bf16_helps(),
-    }
+    return describe_machine()
 
 
 class StolenShare:

@@ -110,6 +110,19 @@ def test_two_scan_bench_writes_a_well_formed_report(tmp_path):
     body_only = [s["methods"]["body only"]["classes"]["upper"]["to_surface_mm"] for s in data["scans"]]
     assert all(u < b for u, b in zip(upper, body_only))  # garments explain their points better than the naked body
     assert report["summary"]["smplicit-fit"]["body_error_mm"] < 60
+    assert {"cpu_model", "bf16_hardware", "cpu_count"} <= set(data["machine"])  # times mean little without them
+
+
+@pytest.mark.parametrize("name, expected", [
+    ("AMD EPYC", "AMD EPYC (family 25, model 17)"),  # two EPYCs of 2x different speed both say only this
+    ("Intel(R) Xeon(R) Processor @ 2.00GHz", "Intel(R) Xeon(R) Processor @ 2.00GHz"),
+])
+def test_cpu_model_adds_family_and_model_only_to_a_generic_name(tmp_path, name, expected):
+    from smplicit_fit.bench.machine import cpu_model
+
+    block = f"processor\t: 0\ncpu family\t: 25\nmodel\t\t: 17\nmodel name\t: {name}\n\nprocessor\t: 1\nmodel name\t: other\n"
+    (tmp_path / "cpuinfo").write_text(block)
+    assert cpu_model(str(tmp_path / "cpuinfo")) == expected
 
 
 def test_training_bench_keeps_only_earlier_classes_timed_here_with_the_recipe_as_it_stands(tmp_path, monkeypatch):

@@ -8,7 +8,8 @@ import torch
 from scipy.spatial.transform import Rotation
 
 from smplicit_fit.fitting.fit import without_support
-from smplicit_fit.fitting.global_init import global_fit
+from smplicit_fit.body import JOINT_INDEX
+from smplicit_fit.fitting.global_init import global_fit, held_out_arms
 from smplicit_fit.fitting.support import support_top
 from smplicit_fit.fitting.target import ScanTarget
 from smplicit_fit.scans import read_scan
@@ -83,3 +84,54 @@ def test_placement_faces_the_way_the_toes_point(anny_body, example, yaw, upside_
     soles = (vertices[:, 1].max() - points[:, 1].max()) if upside_down else (vertices[:, 1].min() - points[:, 1].min())
     assert abs(soles) < 0.05
     assert abs(np.ptp(vertices[:, 1]) - np.ptp(points[:, 1])) < 0.12
+
+
+def test_an_arm_held_out_to_the_side_is_raised_to_the_scans_hand(anny_body):
+    """One arm at 0.6 rad below the horizontal, the other at rest: the trimmed Chamfer alone leaves the held-out
+    arm at rest, 0.25 rad too low (it trims about an arm's share of points); the scan's reach must raise it."""
+    pose = anny_body.pose_preset("rest", anny_body.default_shape()).clone()
+    left, right = JOINT_INDEX["left_shoulder"], JOINT_INDEX["right_shoulder"]
+    pose[0, right] = torch.tensor([0.0, 0.0, 0.6])  # right side: elevation -0.6
+    with torch.no_grad():
+        vertices = anny_body.forward(anny_body.default_shape(), pose).vertices[0].numpy()
+    points = Rotation.from_rotvec([0.0, 1.0, 0.0]).apply(vertices[::3])
+    fit = global_fit(anny_body, points, starts=12, evaluations=40)
+    assert abs(fit.pose[right, 2] - 0.6) < 0.12
+    assert abs(fit.pose[left, 2] - pose[0, left, 2].item()) < 0.1
+
+
+def _stick_arms(elevation_of):
+    """Arm vertices of a stick figure: from shoulders 0.2 m out at height 0.5 m, 0.6 m long, at each side's elevation."""
+    along = np.linspace(0.0, 0.6, 30)[:, None]
+    arms = {}
+    for side, sign in (("left", 1.0), ("right", -1.0)):
+        e = elevation_of(side)
+        arms[side] = np.column_stack([sign * (0.2 + along[:, 0] * np.cos(e)), 0.5 + along[:, 0] * np.sin(e), np.zeros(30)])
+    return arms
+
+
+@pytest.mark.parametrize("extreme, expected", [
+    ((-0.2 - 0.6 * np.cos(0.3), 0.5 - 0.6 * np.sin(0.3)), ["right"]),  # a hand held out: that arm goes to it
+    ((-1.4, 0.5), []),  # farther than any hand reaches (a pole beside the person): no arm moves
+])
+def test_held_out_arms_follow_the_scans_farthest_points_only_where_a_hand_can_be(extreme, expected):
+    rng = np.random.default_rng(0)
+    torso = rng.uniform([-0.2, -0.4, -0.1], [0.2, 0.6, 0.1], (3000, 3))
+    resting = _stick_arms(lambda side: -0.85)["left"][::2]  # the left arm hangs as at rest
+    hand = np.array([extreme[0], extreme[1], 0.0]) + rng.normal(0, 0.01, (40, 3))
+    scan = np.concatenate([torso, resting, hand])
+    pose = torch.zeros(22, 3)
+    pose[JOINT_INDEX["left_shoulder"], 2], pose[JOINT_INDEX["right_shoulder"], 2] = -0.85, 0.85
+    sides = (("left", 1.0, JOINT_INDEX["left_shoulder"]), ("right", -1.0, JOINT_INDEX["right_shoulder"]))
+
+    def arm_vertices(elevation):
+        return _stick_arms(lambda side: -0.85 if elevation is None else elevation)
+
+    before = pose.clone()
+    changed = held_out_arms(pose, arm_vertices, scan, sides, np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0]), np.zeros(3))
+    assert changed == expected
+    right = JOINT_INDEX["right_shoulder"]
+    unchanged = [j for j in range(22) if j != right or not expected]
+    assert torch.equal(pose[unchanged], before[unchanged])
+    if expected:
+        assert abs(-pose[right, 2].item() - (-0.3)) < 0.06  # the right arm's elevation, its pose sign mirrored

@@ -6,7 +6,6 @@ long-sleeve tops, trousers, shorts or skirts, some with shoes and hair, closed s
 noise and small holes.
 """
 import os
-import platform
 
 import numpy as np
 import torch
@@ -18,6 +17,7 @@ from ..wardrobe import scans as wardrobe_scans
 from ..wardrobe.scan_folder import read_truth, write_scan_folder
 from ..wardrobe.dataset import parallel_map
 from .evaluate import evaluate_scan
+from .machine import describe_machine
 from .metrics import points_to_surface
 
 SIZER_LIKE = wardrobe_scans.ScanOptions(noise=0.001, holes=2, two_layers_probability=0.1, skirt_probability=0.25)
@@ -111,14 +111,7 @@ def _tile(scan, outfit, height=260):
 
 
 def machine_info(jobs: int) -> dict:
-    return {
-        "python": platform.python_version(),
-        "torch": torch.__version__,
-        "smplicit_fit": __version__,
-        "processor": platform.processor() or platform.machine(),
-        "cpu_count": os.cpu_count(),
-        "jobs": jobs,
-    }
+    return {**describe_machine(), "smplicit_fit": __version__, "jobs": jobs}
 
 
 def run_bench(out_dir: str, folders: list, kind: str, jobs: int, on_progress=None, settings=None, recipes=("scan", "scan-fast")):

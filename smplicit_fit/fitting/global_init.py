@@ -2,7 +2,9 @@
 they are, before any gradient stage. A derivative-free search with nlopt: multi-start over yaw for both
 up-axis hypotheses, then BOBYQA on (yaw, translation, height) from the best starts, minimising a trimmed
 two-way Chamfer distance between the scan and the body in its rest pose, the soles kept on the scan's floor.
-Front and back, which that cost barely tells apart, are decided by the way the scan's toes point."""
+Front and back, which that cost barely tells apart, are decided by the way the scan's toes point. Each arm is
+then raised or lowered: first as the trimmed Chamfer prefers, then, where the scan reaches out farther than
+that arm, to where the scan's farthest points on its side lie (`held_out_arms`)."""
 from dataclasses import dataclass
 
 import nlopt
@@ -12,6 +14,7 @@ from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
 from ..body import JOINT_INDEX
+from ..body.parts import PART_INDEX
 from .parallel import one_thread, side_by_side
 
 
@@ -73,6 +76,7 @@ def trimmed_chamfer(a_tree: cKDTree, a: np.ndarray, b: np.ndarray, keep: float =
 # Shoulder elevations tried per arm (radians about the forward axis, relative to the T-pose; left side
 # sign, the right mirrored): hanging, lowered, horizontal, raised, overhead.
 ARM_ELEVATIONS = (-1.2, -0.8, -0.4, 0.0, 0.6, 1.2)
+ARM_PARTS = ("upperarm", "lowerarm", "hand")
 
 
 def _arm_search(body, rest, best, cost_of, joint_index):
@@ -92,6 +96,49 @@ def _arm_search(body, rest, best, cost_of, joint_index):
             pose[0, j, 2] = sign * elevation
             pose[0, j, :2] = 0.0
     return pose
+
+
+REACH_MARGIN = 0.08  # metres the scan must reach out beyond the body's arm before that arm is raised to it
+REACH_MISS = 0.15  # metres: farther than this from every hand position tried, the scan's extreme is no hand
+REACH_ELEVATIONS = np.arange(-1.3, 1.41, 0.1)  # shoulder elevations tried (radians, relative to the T-pose)
+# A side's farthest scan points: those within REACH_BAND metres of its REACH_QUANTILE, so that no stray point
+# decides alone.
+REACH_QUANTILE = 0.995
+REACH_BAND = 0.03
+
+
+def held_out_arms(pose, arm_vertices, scan, sides, lateral, up, centre):
+    """Raise or lower each arm that the scan shows held out farther than `pose` holds it; the sides changed.
+
+    The trimmed Chamfer cannot see an arm: an arm is about the share of points it trims both ways, so a
+    rest-pose arm scores as well as one held out to the side in a loose sleeve, and the gradient stages then
+    fold it down inside the sleeve (at body-pose's robust scale of 8 cm a hand 30 cm off pulls a twentieth
+    as hard as one 5 cm off). Where the scan's farthest points along the body's lateral axis lie beyond that
+    arm's reach, they are its hand: the elevation whose hand comes nearest to them (laterally and
+    vertically) is taken.
+    pose (J, 3), changed in place; arm_vertices(elevation) -> {side: (V_side, 3)}, both shoulders at that
+    elevation (None: as in `pose`); scan (N, 3); sides: (side, sign, shoulder joint), sign +1 for the left;
+    lateral, up (3,): the placed body's axes; centre (3,): its torso's centre."""
+    relative = scan - centre
+    current = arm_vertices(None)
+    reach = {elevation: arm_vertices(elevation) for elevation in REACH_ELEVATIONS}
+    changed = []
+    for side, sign, joint in sides:
+        out = relative @ lateral * sign
+        far = relative[out >= np.quantile(out, REACH_QUANTILE) - REACH_BAND]
+        target = np.array([(far @ lateral * sign).mean(), (far @ up).mean()])
+        if target[0] < float(((current[side] - centre) @ lateral * sign).max()) + REACH_MARGIN:
+            continue
+        misses = []
+        for elevation, arms in reach.items():
+            arm = arms[side] - centre
+            hand = arm[np.argmax(arm @ lateral * sign)]
+            misses.append((float(np.hypot(hand @ lateral * sign - target[0], hand @ up - target[1])), elevation))
+        miss, elevation = min(misses)
+        if miss < REACH_MISS:
+            pose[joint] = torch.as_tensor([0.0, 0.0, sign * elevation], dtype=pose.dtype)
+            changed.append(side)
+    return changed
 
 
 def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60, seed: int = 0) -> GlobalFit:
@@ -211,6 +258,24 @@ def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60
         cost, x, flip = min(hypotheses, key=lambda h: h[0])
     final, translation, shape, rotation = placed(x[0], flip, x[4], x[1:4])
     best = GlobalFit(rotation.as_rotvec(), translation, shape[0].numpy().astype(np.float64), None, final, flip, 0)
-    best.pose = _arm_search(body, rest, best, lambda arms: placed_with(arms), JOINT_INDEX).numpy()[0]
+    arms = _arm_search(body, rest, best, lambda arms: placed_with(arms), JOINT_INDEX)
+    arm_index = {side: np.flatnonzero(np.isin(body.part_labels, [PART_INDEX[f"{part}_{tag}"] for part in ARM_PARTS]))
+                 for side, tag in (("left", "l"), ("right", "r"))}
+    sides = (("left", 1.0, JOINT_INDEX["left_shoulder"]), ("right", -1.0, JOINT_INDEX["right_shoulder"]))
+
+    def arm_vertices(elevation):
+        """Each side's arm vertices, with both shoulders at `elevation` (None: as the arm search left them)."""
+        trial = arms.clone()
+        if elevation is not None:
+            for _, sign, joint in sides:
+                trial[0, joint] = torch.as_tensor([0.0, 0.0, sign * elevation], dtype=trial.dtype)
+        vertices = posed(x[4], rotation, trial, every_vertex=True)[1] + translation
+        counter["n"] += 1
+        return {side: vertices[index] for side, index in arm_index.items()}
+
+    torso = posed(x[4], rotation, arms, every_vertex=True)[1][body.part_labels == PART_INDEX["torso"]] + translation
+    held_out_arms(arms[0], arm_vertices, scan, sides, rotation.apply([1.0, 0.0, 0.0]), rotation.apply([0.0, 1.0, 0.0]),
+                  torso.mean(0))
+    best.pose = arms.numpy()[0]
     best.evaluations = counter["n"]
     return best
