@@ -7,8 +7,8 @@ import pytest
 import torch
 from scipy.spatial.transform import Rotation
 
-from smplicit_fit.fitting.fit import without_support
 from smplicit_fit.body import JOINT_INDEX
+from smplicit_fit.fitting.fit import without_support
 from smplicit_fit.fitting.global_init import global_fit, held_out_arms
 from smplicit_fit.fitting.support import support_top
 from smplicit_fit.fitting.target import ScanTarget
@@ -102,11 +102,11 @@ def test_an_arm_held_out_to_the_side_is_raised_to_the_scans_hand(anny_body):
 
 def _stick_arms(elevation_of):
     """Arm vertices of a stick figure: from shoulders 0.2 m out at height 0.5 m, 0.6 m long, at each side's elevation."""
-    along = np.linspace(0.0, 0.6, 30)[:, None]
+    along = np.linspace(0.0, 0.6, 30)
     arms = {}
     for side, sign in (("left", 1.0), ("right", -1.0)):
         e = elevation_of(side)
-        arms[side] = np.column_stack([sign * (0.2 + along[:, 0] * np.cos(e)), 0.5 + along[:, 0] * np.sin(e), np.zeros(30)])
+        arms[side] = np.column_stack([sign * (0.2 + along * np.cos(e)), 0.5 + along * np.sin(e), np.zeros(30)])
     return arms
 
 
