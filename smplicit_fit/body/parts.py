@@ -19,6 +19,11 @@ PART_NAMES = (
     "foot_r",
 )
 PART_INDEX = {name: i for i, name in enumerate(PART_NAMES)}
+# Each limb's parts, per side.
+ARM_PARTS_L = [PART_INDEX[p] for p in ("upperarm_l", "lowerarm_l", "hand_l")]
+ARM_PARTS_R = [PART_INDEX[p] for p in ("upperarm_r", "lowerarm_r", "hand_r")]
+LEG_PARTS_L = [PART_INDEX[p] for p in ("upperleg_l", "lowerleg_l", "foot_l")]
+LEG_PARTS_R = [PART_INDEX[p] for p in ("upperleg_r", "lowerleg_r", "foot_r")]
 
 
 def parts_from_weights(weights: np.ndarray, bone_parts: list[str]) -> np.ndarray:

@@ -14,7 +14,7 @@ from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
 from ..body import JOINT_INDEX
-from ..body.parts import PART_INDEX
+from ..body.parts import ARM_PARTS_L, ARM_PARTS_R, PART_INDEX
 from .parallel import one_thread, side_by_side
 
 
@@ -76,7 +76,6 @@ def trimmed_chamfer(a_tree: cKDTree, a: np.ndarray, b: np.ndarray, keep: float =
 # Shoulder elevations tried per arm (radians about the forward axis, relative to the T-pose; left side
 # sign, the right mirrored): hanging, lowered, horizontal, raised, overhead.
 ARM_ELEVATIONS = (-1.2, -0.8, -0.4, 0.0, 0.6, 1.2)
-ARM_PARTS = ("upperarm", "lowerarm", "hand")
 
 
 def _arm_search(body, rest, best, cost_of, joint_index):
@@ -259,21 +258,24 @@ def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60
     final, translation, shape, rotation = placed(x[0], flip, x[4], x[1:4])
     best = GlobalFit(rotation.as_rotvec(), translation, shape[0].numpy().astype(np.float64), None, final, flip, 0)
     arms = _arm_search(body, rest, best, lambda arms: placed_with(arms), JOINT_INDEX)
-    arm_index = {side: np.flatnonzero(np.isin(body.part_labels, [PART_INDEX[f"{part}_{tag}"] for part in ARM_PARTS]))
-                 for side, tag in (("left", "l"), ("right", "r"))}
+    arm_index = {"left": np.flatnonzero(np.isin(body.part_labels, ARM_PARTS_L)),
+                 "right": np.flatnonzero(np.isin(body.part_labels, ARM_PARTS_R))}
     sides = (("left", 1.0, JOINT_INDEX["left_shoulder"]), ("right", -1.0, JOINT_INDEX["right_shoulder"]))
+    as_searched = posed(x[4], rotation, arms, every_vertex=True)[1] + translation
+    counter["n"] += 1
 
     def arm_vertices(elevation):
         """Each side's arm vertices, with both shoulders at `elevation` (None: as the arm search left them)."""
-        trial = arms.clone()
+        vertices = as_searched
         if elevation is not None:
+            trial = arms.clone()
             for _, sign, joint in sides:
                 trial[0, joint] = torch.as_tensor([0.0, 0.0, sign * elevation], dtype=trial.dtype)
-        vertices = posed(x[4], rotation, trial, every_vertex=True)[1] + translation
-        counter["n"] += 1
+            vertices = posed(x[4], rotation, trial, every_vertex=True)[1] + translation
+            counter["n"] += 1
         return {side: vertices[index] for side, index in arm_index.items()}
 
-    torso = posed(x[4], rotation, arms, every_vertex=True)[1][body.part_labels == PART_INDEX["torso"]] + translation
+    torso = as_searched[body.part_labels == PART_INDEX["torso"]]
     held_out_arms(arms[0], arm_vertices, scan, sides, rotation.apply([1.0, 0.0, 0.0]), rotation.apply([0.0, 1.0, 0.0]),
                   torso.mean(0))
     best.pose = arms.numpy()[0]

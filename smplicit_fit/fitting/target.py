@@ -104,8 +104,12 @@ class ScanTarget:
         sigma = np.where(rng.random(count) < 0.5, sigmas[0], sigmas[1]) * scale
         sigma[count - n_else :] = sigmas[0] * scale
         samples = base + rng.normal(size=(count, 3)) * sigma[:, None]
+        return samples, self._clipped_distance(cls, samples)
+
+    def _clipped_distance(self, cls: str, samples: np.ndarray) -> np.ndarray:
+        """Distance (N,) of samples to the class's scan points, clipped at its d_max as the field is."""
         distance, _ = self.class_tree(cls).query(samples, workers=-1)
-        return samples, np.minimum(distance, D_MAX[cls])
+        return np.minimum(distance, D_MAX[cls])
 
     def _near_class(self, cls: str, reach: float) -> np.ndarray:
         """Which scan points lie within `reach` of the class's bounds (to the soles below leg garments, out to
@@ -136,8 +140,7 @@ class ScanTarget:
         base = skin[rng.integers(0, len(skin), count)]
         offset = (depth + np.abs(rng.normal(size=count)) * outwards) * scale
         samples = self.points[base] + self.normals[base] * offset[:, None]
-        distance, _ = self.class_tree(cls).query(samples, workers=-1)
-        return samples, np.minimum(distance, D_MAX[cls])
+        return samples, self._clipped_distance(cls, samples)
 
 
 def estimate_normals(points: np.ndarray) -> np.ndarray:

@@ -6,11 +6,10 @@ import torch
 from scipy.spatial import cKDTree
 
 from ..body import JOINT_INDEX, PART_INDEX, BodyModel
+from ..body.parts import ARM_PARTS_L, ARM_PARTS_R
 from .fields import Grid, MeshDistance, narrow_band_sdf
 
-ARM_PARTS = [PART_INDEX[p] for p in ("upperarm_l", "upperarm_r", "lowerarm_l", "lowerarm_r", "hand_l", "hand_r")]
-LEG_PARTS_L = [PART_INDEX[p] for p in ("upperleg_l", "lowerleg_l", "foot_l")]
-LEG_PARTS_R = [PART_INDEX[p] for p in ("upperleg_r", "lowerleg_r", "foot_r")]
+ARM_PARTS = ARM_PARTS_L + ARM_PARTS_R
 
 
 @dataclass

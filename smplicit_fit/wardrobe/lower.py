@@ -11,7 +11,8 @@ import trimesh
 from scipy.spatial import cKDTree
 
 from ..body import PART_INDEX
-from .body_context import LEG_PARTS_L, LEG_PARTS_R, BodyContext
+from ..body.parts import LEG_PARTS_L, LEG_PARTS_R
+from .body_context import BodyContext
 from .fields import MeshDistance, narrow_band_sdf, smoothstep
 from .garment import Garment, finish_surface, params_dict, wrinkle_field
 from .mesh_ops import marching_cubes
