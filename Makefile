@@ -3,7 +3,7 @@ VENV ?= .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: setup demo test bench weights clean-venv
+.PHONY: setup demo test test-fast bench weights clean-venv
 
 setup: $(STAMP)
 
@@ -27,6 +27,11 @@ weights: $(STAMP)
 
 test: $(STAMP)
 	$(PY) -m pytest -q
+
+# The unit tier (about a minute on 2 cores) and the linter; `make test` runs everything.
+test-fast: $(STAMP)
+	$(VENV)/bin/ruff check .
+	$(PY) -m pytest -q -m "not slow"
 
 # The benchmark scripts (hours in all on 2 cores), then bench/RESULTS.md from their JSON.
 bench: $(STAMP)

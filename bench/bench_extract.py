@@ -54,11 +54,13 @@ def main():
         mesh = meshes["with"]
         entry = {"prototype": name, "median_s": float(np.median(times["with"])), "evaluations": mesh.evaluations,
                  "faces": int(len(mesh.faces)), "voxel_mm": 1000 * mesh.voxel, "level_mm": 1000 * settings["threshold"],
-                 "clip_mm": 1000 * settings["clip"], "child_lipschitz": settings["child_lipschitz"], "stolen_share": stolen.share,
+                 "clip_mm": 1000 * settings["clip"], "child_lipschitz": settings["child_lipschitz"],
+                 "stolen_share": stolen.share,
                  "without_child_test_s": float(np.median(times["without"])),
                  "without_child_test_evaluations": meshes["without"].evaluations,
-                 "same_mesh_without_child_test": bool(np.array_equal(mesh.faces, meshes["without"].faces)
-                                                      and np.allclose(mesh.vertices, meshes["without"].vertices, atol=1e-6))}
+                 "same_mesh_without_child_test": bool(
+                     np.array_equal(mesh.faces, meshes["without"].faces)
+                     and np.allclose(mesh.vertices, meshes["without"].vertices, atol=1e-6))}
         if not args.no_dense and cls == args.classes.split(",")[0]:
             start = time.perf_counter()
             with parametrize.cached():
@@ -71,7 +73,8 @@ def main():
         print(f"{cls:6s} {name:10s} coarse-to-fine {entry['median_s']:.2f} s, {mesh.evaluations} evaluations "
               f"(without the children's test {entry['without_child_test_s']:.2f} s, "
               f"{entry['without_child_test_evaluations']}; same mesh: {entry['same_mesh_without_child_test']}), "
-              f"voxel {entry['voxel_mm']:.1f} mm{extra}, host took {100 * (stolen.share or 0):.0f} % of the CPU", flush=True)
+              f"voxel {entry['voxel_mm']:.1f} mm{extra}, host took {100 * (stolen.share or 0):.0f} % of the CPU",
+              flush=True)
     result["target_s"] = 2.0
     write_result("extract", result)
 

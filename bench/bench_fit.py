@@ -42,12 +42,14 @@ def body_error_mm(outfit, truth_vertices, to_file=np.eye(4)):
 
 def turned(scan, yaw: float, upside_down: bool):
     """The scan as if its file had been turned: canonical points rotated, to_source following."""
-    rotation = Rotation.from_rotvec([0.0, yaw, 0.0]) * (Rotation.from_rotvec([np.pi, 0, 0]) if upside_down else Rotation.identity())
+    rotation = Rotation.from_rotvec([0.0, yaw, 0.0]) * (
+        Rotation.from_rotvec([np.pi, 0, 0]) if upside_down else Rotation.identity())
     matrix = np.eye(4)
     matrix[:3, :3] = rotation.as_matrix()
     points = rotation.apply(scan.points)
     normals = None if scan.normals is None else rotation.apply(scan.normals)
-    return dataclasses.replace(scan, points=points, normals=normals, to_source=scan.to_source @ np.linalg.inv(matrix)), matrix
+    to_source = scan.to_source @ np.linalg.inv(matrix)
+    return dataclasses.replace(scan, points=points, normals=normals, to_source=to_source), matrix
 
 
 def _median_or_none(values):
@@ -61,20 +63,24 @@ def main():
     parser.add_argument("--robust", type=int, default=20)
     parser.add_argument("--segment", type=int, default=8)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--data", help="a folder of wardrobe scans to use (e.g. a `smplicit-fit bench` run's scans/) instead of making them")
+    parser.add_argument("--data", help="a folder of wardrobe scans to use (e.g. a `smplicit-fit bench` run's scans/) "
+                                       "instead of making them")
     args = parser.parse_args()
     torch.set_num_threads(2)
     count = max(args.scans, args.segment, min(args.robust, 10))
     if args.data:
         folders = sorted(os.path.join(args.data, n) for n in os.listdir(args.data) if n.startswith("scan_"))[:count]
     else:
-        folders = make_data(os.path.join(tempfile.mkdtemp(prefix="bench-fit-"), "scans"), count, seed=1000 + args.seed, jobs=2)
-    result = {"data": os.path.abspath(args.data) if args.data else f"made, seed {1000 + args.seed}", "scans": [], "robust": [], "segment": []}
+        folders = make_data(os.path.join(tempfile.mkdtemp(prefix="bench-fit-"), "scans"), count, seed=1000 + args.seed,
+                            jobs=2)
+    result = {"data": os.path.abspath(args.data) if args.data else f"made, seed {1000 + args.seed}",
+              "scans": [], "robust": [], "segment": []}
 
     for folder in folders[: args.scans]:
         scan = read_scan(os.path.join(folder, "scan.ply"))
         arrays, _, outfit_truth = read_truth(folder)
-        row = {"name": os.path.basename(folder), "vertices": len(scan.points), "garments": [g["class"] for g in outfit_truth["garments"]]}
+        row = {"name": os.path.basename(folder), "vertices": len(scan.points),
+               "garments": [g["class"] for g in outfit_truth["garments"]]}
         for recipe in ("scan", "scan-fast"):
             started = time.perf_counter()
             with StolenShare() as stolen:
@@ -93,7 +99,7 @@ def main():
         result["scans"].append(row)
 
     body_recipe = load_recipe("scan")
-    body_recipe.stages = [s for s in body_recipe.stages if s.kind != "garments"]
+    body_recipe.stages = [s for s in body_recipe.stages if s.kind in ("placement", "body", "segment")]
     rng = np.random.default_rng(args.seed)
     for k in range(args.robust):
         folder = folders[k % len(folders)]
@@ -104,8 +110,8 @@ def main():
         outfit = fit_scan(scan=moved, recipe=body_recipe, garments=[], seed=args.seed)
         # Both are in the scan file's frame (the turned scan's file frame is the original one).
         error = body_error_mm(outfit, arrays["body_vertices"])
-        result["robust"].append({"name": os.path.basename(folder), "yaw": yaw, "upside_down": upside_down, "body_error_mm": error,
-                                 "success": error <= 40.0})
+        result["robust"].append({"name": os.path.basename(folder), "yaw": yaw, "upside_down": upside_down,
+                                 "body_error_mm": error, "success": error <= 40.0})
         print(f"robust {k}: yaw {np.degrees(yaw):5.0f} deg, upside down {upside_down}: body {error:.1f} mm", flush=True)
 
     for folder in folders[: args.segment]:
@@ -114,7 +120,8 @@ def main():
         unlabelled = dataclasses.replace(scan, labels=None)
         outfit = fit_scan(scan=unlabelled, recipe="scan", seed=args.seed)
         accuracy = float(np.mean(outfit.labels == truth))
-        result["segment"].append({"name": os.path.basename(folder), "accuracy": accuracy, "fitted": [g.cls for g in outfit.garments]})
+        result["segment"].append({"name": os.path.basename(folder), "accuracy": accuracy,
+                                  "fitted": [g.cls for g in outfit.garments]})
         print(f"segment {os.path.basename(folder)}: {accuracy:.1%} of vertices labelled as in the truth", flush=True)
 
     # A part run with a count of 0 keeps that part of the previous result file (said so in the JSON), so the
@@ -128,7 +135,8 @@ def main():
             result[part] = previous[part]
         result["carried_over"] = carried
         # Which machine measured each carried part (its times hold for that machine only).
-        result["part_machines"] = {part: previous.get("part_machines", {}).get(part, previous.get("machine")) for part in carried}
+        result["part_machines"] = {part: previous.get("part_machines", {}).get(part, previous.get("machine"))
+                                   for part in carried}
     summary = {}
     for recipe in ("scan", "scan-fast"):
         rows = [r[recipe] for r in result["scans"]]
@@ -148,8 +156,8 @@ def main():
         summary["robust_success"] = float(np.mean([r["success"] for r in result["robust"]]))
     if result["segment"]:
         summary["segmentation_accuracy_median"] = float(np.median([r["accuracy"] for r in result["segment"]]))
-    summary["targets"] = {"scan_seconds": 90, "scan_fast_seconds": 45, "scan_to_garment_mm": TARGET_MM, "body_error_mm": 20,
-                          "robust_success": 0.95, "segmentation_accuracy": 0.85}
+    summary["targets"] = {"scan_seconds": 90, "scan_fast_seconds": 45, "scan_to_garment_mm": TARGET_MM,
+                          "body_error_mm": 20, "robust_success": 0.95, "segmentation_accuracy": 0.85}
     result["summary"] = summary
     print(summary)
     write_result("fit", result)

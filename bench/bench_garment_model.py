@@ -11,7 +11,8 @@
 4. Re-targeting: one code on 5 very different bodies, share of garment vertices outside the body
    (target >= 98%).
 
-Run: python bench/bench_garment_model.py [--per-type 4] [--random 100] [--resolution 256] [--iterations 200] [--classes ...]
+Run: python bench/bench_garment_model.py [--per-type 4] [--random 100] [--resolution 256] [--iterations 200]
+     [--classes ...]
 """
 import argparse
 import json
@@ -32,12 +33,12 @@ from smplicit_fit.garment_classes import CLASSES  # noqa: E402
 from smplicit_fit.garments.generate import garment_mesh  # noqa: E402
 from smplicit_fit.garments.model import load_garment_model  # noqa: E402
 from smplicit_fit.garments.reconstruct import fit_code  # noqa: E402
+from smplicit_fit.geometry.distance import MeshDistance  # noqa: E402
+from smplicit_fit.geometry.mesh_ops import shell_genus  # noqa: E402
 from smplicit_fit.wardrobe import catalog, samples  # noqa: E402
 from smplicit_fit.wardrobe.bodies import sample_shape  # noqa: E402
 from smplicit_fit.wardrobe.body_context import BodyContext  # noqa: E402
-from smplicit_fit.wardrobe.fields import MeshDistance  # noqa: E402
 from smplicit_fit.wardrobe.garment import EXPECTED_LOOPS  # noqa: E402
-from smplicit_fit.wardrobe.mesh_ops import shell_genus  # noqa: E402
 
 TARGET_MM = {"upper": 5.0, "pants": 5.0, "skirt": 5.0, "shoes": 4.0, "hair": 8.0}
 HELD_OUT_SEED = 9000  # training data uses seeds 101-105
@@ -114,7 +115,8 @@ def reconstruction(model, body, cls, per_type, resolution, iterations):
             "genus": genus,
             "expected_genus": expected - 1 if expected else None,
         })
-        print(f"  {cls}/{garment.type}: two-way {rows[-1]['two_way_mm']:.2f} mm, genus {genus} (expected {rows[-1]['expected_genus']})", flush=True)
+        print(f"  {cls}/{garment.type}: two-way {rows[-1]['two_way_mm']:.2f} mm, genus {genus} "
+              f"(expected {rows[-1]['expected_genus']})", flush=True)
     return rows
 
 
@@ -126,7 +128,8 @@ def summarise(rows, cls):
         "mean_two_way_mm": float(np.mean([r["two_way_mm"] for r in rows])),
         "target_mm": TARGET_MM[cls],
         "per_type_mm": {t: float(np.mean([r["two_way_mm"] for r in rs])) for t, rs in by_type.items()},
-        "genus_match": float(np.mean([r["genus"] == r["expected_genus"] for r in rows if r["expected_genus"] is not None] or [np.nan])),
+        "genus_match": float(np.mean([r["genus"] == r["expected_genus"]
+                                      for r in rows if r["expected_genus"] is not None] or [np.nan])),
     }
     return summary
 
@@ -195,8 +198,8 @@ def main():
     args = parser.parse_args()
     torch.set_num_threads(2)
     body = load_body_model()
-    result = {"per_type": args.per_type, "resolution": args.resolution, "random": args.random, "iterations": args.iterations,
-              "classes": {}}
+    result = {"per_type": args.per_type, "resolution": args.resolution, "random": args.random,
+              "iterations": args.iterations, "classes": {}}
     for cls in args.classes.split(","):
         started = time.perf_counter()
         model = load_garment_model(cls)
@@ -207,8 +210,10 @@ def main():
         entry["random_valid"] = random_validity(model, body, args.random, min(args.resolution, 128))
         if cls == "upper":
             entry["pc1_sleeve_r"] = correlation(model, rows, "sleeve")
-            entry["interpolation_valid"] = interpolation_sheet(model, body, min(args.resolution, 192), os.path.join(RESULTS, "interpolation.png"))
-            entry["retargeting_outside"] = retargeting(model, body, model.latent.prototypes["tshirt"], min(args.resolution, 192))
+            entry["interpolation_valid"] = interpolation_sheet(model, body, min(args.resolution, 192),
+                                                               os.path.join(RESULTS, "interpolation.png"))
+            entry["retargeting_outside"] = retargeting(model, body, model.latent.prototypes["tshirt"],
+                                                       min(args.resolution, 192))
         if cls == "pants":
             entry["pc1_length_r"] = correlation(model, rows, "length")
         entry["seconds"] = time.perf_counter() - started
@@ -216,8 +221,8 @@ def main():
         entry["machine"] = machine()
         result["classes"][cls] = entry
         s = entry["reconstruction"]
-        print(f"{cls}: two-way {s['mean_two_way_mm']:.2f} mm (target {s['target_mm']}), genus match {s['genus_match']:.0%}, "
-              f"random valid {entry['random_valid']:.0%}", flush=True)
+        print(f"{cls}: two-way {s['mean_two_way_mm']:.2f} mm (target {s['target_mm']}), "
+              f"genus match {s['genus_match']:.0%}, random valid {entry['random_valid']:.0%}", flush=True)
     write_result("garment_model", merge_earlier(result))
 
 
@@ -228,7 +233,8 @@ def merge_earlier(result):
         with open(path) as handle:
             earlier = json.load(handle)
         for cls, entry in earlier.get("classes", {}).items():
-            entry.setdefault("settings", {k: earlier.get(k) for k in ("per_type", "resolution", "random", "iterations")})
+            entry.setdefault("settings",
+                             {k: earlier.get(k) for k in ("per_type", "resolution", "random", "iterations")})
             entry.setdefault("machine", earlier.get("machine"))
         result["classes"] = {**earlier.get("classes", {}), **result["classes"]}
     return result

@@ -52,7 +52,8 @@ def earlier_classes() -> dict:
     with open(RESULT_PATH) as handle:
         earlier = json.load(handle)
     here = machine()
-    if any(earlier.get("machine", {}).get(k) != here[k] for k in ("cpu_model", "cpu_count", "threads", "bf16_hardware")):
+    if any(earlier.get("machine", {}).get(k) != here[k]
+           for k in ("cpu_model", "cpu_count", "threads", "bf16_hardware")):
         return {}
     kept = {}
     for cls, entry in earlier.get("classes", {}).items():
@@ -101,7 +102,8 @@ def step_seconds(recipe: TrainingRecipe, folder: str, steps: int, bf16: bool) ->
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--classes", default="upper,pants,skirt,shoes,hair")
-    parser.add_argument("--garments", type=int, default=16, help="garments made to time the data (per class; then 3x as many)")
+    parser.add_argument("--garments", type=int, default=16,
+                        help="garments made to time the data (per class; then 3x as many)")
     parser.add_argument("--steps", type=int, default=6, help="timed training steps per precision")
     args = parser.parse_args()
     result = {"target_hours": TARGET_HOURS, "garments_timed": args.garments, "classes": earlier_classes()}
@@ -109,8 +111,10 @@ def main():
           f"{'recipe h':>8} {'float32 h':>9}")
     for cls in args.classes.split(","):
         recipe = load_toml(recipe_path(f"train-{cls}.toml"), TrainingRecipe)
-        if args.garments < recipe.train.batch_garments:  # a step draws min(batch, set size): fewer would time a cheaper step
-            parser.error(f"--garments {args.garments}: {cls}'s steps draw {recipe.train.batch_garments} garments; make at least that many")
+        # A step draws min(batch, set size): fewer would time a cheaper step.
+        if args.garments < recipe.train.batch_garments:
+            parser.error(f"--garments {args.garments}: {cls}'s steps draw {recipe.train.batch_garments} garments; "
+                         "make at least that many")
         torch.set_num_threads(recipe.train.threads)
         with tempfile.TemporaryDirectory() as folder:
             data = data_cost(recipe, folder, args.garments)
@@ -130,8 +134,10 @@ def main():
         total_float32 = sum(entry["hours_float32"] for entry in result["classes"].values())
         result["total_hours_recipe"] = total_recipe
         result["total_hours_float32"] = total_float32
-        write_result("train", result)  # after every class: emulated bfloat16 steps are slow, a stopped run keeps its rows
-    print(f"all {len(result['classes'])} classes: {total_recipe:.2f} h as the recipes say, {total_float32:.2f} h in float32 (target <= {TARGET_HOURS} h)")
+        # After every class: emulated bfloat16 steps are slow, a stopped run keeps its rows.
+        write_result("train", result)
+    print(f"all {len(result['classes'])} classes: {total_recipe:.2f} h as the recipes say, "
+          f"{total_float32:.2f} h in float32 (target <= {TARGET_HOURS} h)")
 
 
 if __name__ == "__main__":

@@ -58,7 +58,8 @@ def main():
         "scan_s_median": float(np.median(scan_times)) if scan_times else None,
         "target_garments_per_s": 2.0,
     }
-    print(f"{args.n} garments in {elapsed:.1f} s with {args.jobs} processes: {args.n / elapsed:.2f} garments/s (target 2)")
+    print(f"{args.n} garments in {elapsed:.1f} s with {args.jobs} processes: "
+          f"{args.n / elapsed:.2f} garments/s (target 2)")
     if scan_times:
         print(f"labelled scan (50k vertices): median {np.median(scan_times):.1f} s")
     write_result("wardrobe", result)

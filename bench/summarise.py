@@ -1,4 +1,5 @@
-"""bench/RESULTS.md from the JSON files the benchmark scripts wrote in bench/results/.
+"""bench/RESULTS.md from the JSON files the benchmark scripts wrote in bench/results/, then the hand-written
+bench/history.md (earlier runs, other machines) copied as it is under "History and per-machine notes".
 
 Run: python bench/summarise.py
 """
@@ -22,7 +23,8 @@ def describe(machine) -> str:
     if not machine:
         return "an unrecorded machine"
     bf16 = machine.get("bf16_hardware")
-    kind = {True: "bfloat16 hardware", False: "no bfloat16 hardware (float32 networks)"}.get(bf16, "bfloat16 hardware not recorded")
+    kind = {True: "bfloat16 hardware", False: "no bfloat16 hardware (float32 networks)"}.get(
+        bf16, "bfloat16 hardware not recorded")
     return f"{machine.get('cpu_model') or machine.get('processor')}, {machine.get('cpu_count')} cores, {kind}"
 
 
@@ -36,20 +38,23 @@ def main():
     body = load("body")
     if body:
         lines += ["## Body layer (`bench/bench_body.py`)", "", "| measure | median | target |", "|---|---|---|",
-                  f"| forward + backward, batch 1 | {fmt(1000 * body['forward_backward_batch1']['median_s'])} ms | ≤ 25 ms |",
+                  f"| forward + backward, batch 1 | {fmt(1000 * body['forward_backward_batch1']['median_s'])} ms "
+                  "| ≤ 25 ms |",
                   f"| forward, batch 1, no grad | {fmt(1000 * body['forward_batch1_no_grad']['median_s'])} ms | |",
                   f"| unpose 100k points | {fmt(1000 * body['unpose_100k']['median_s'])} ms | ≤ 150 ms |",
                   f"| pose 100k points | {fmt(1000 * body['pose_100k']['median_s'])} ms | |", ""]
     wardrobe = load("wardrobe")
     if wardrobe:
         lines += ["## Wardrobe (`bench/bench_wardrobe.py`)", "",
-                  f"{wardrobe['garments']} garments (all classes, 50k distance samples each) with {wardrobe['jobs']} processes: "
+                  f"{wardrobe['garments']} garments (all classes, 50k distance samples each) "
+                  f"with {wardrobe['jobs']} processes: "
                   f"**{wardrobe['garments_per_s']:.2f} garments/s** (target ≥ 2); a labelled 50k-vertex scan: "
                   f"{fmt(wardrobe.get('scan_s_median'))} s.", ""]
     extract = load("extract")
     if extract:
         lines += ["## Mesh extraction at 256³ (`bench/bench_extract.py`)", "",
-                  "| class | coarse-to-fine | evaluations | without the children's test | dense grid |", "|---|---|---|---|---|"]
+                  "| class | coarse-to-fine | evaluations | without the children's test | dense grid |",
+                  "|---|---|---|---|---|"]
         for cls, e in extract["classes"].items():
             dense = f"{e['dense_s']:.1f} s ({e['speedup']:.0f}× slower)" if "dense_s" in e else ""
             without = ""
@@ -58,13 +63,15 @@ def main():
                 without = f"{e['without_child_test_s']:.2f} s, {e['without_child_test_evaluations']} ({same})"
             elif "without_child_test_s" in e:
                 without = f"not used (field clipped at {e['clip_mm']:.0f} mm)"
-            host = f" (host took {100 * e['stolen_share']:.0f} % of the CPU)" if (e.get("stolen_share") or 0) >= 0.05 else ""
+            host = (f" (host took {100 * e['stolen_share']:.0f} % of the CPU)"
+                    if (e.get("stolen_share") or 0) >= 0.05 else "")
             lines.append(f"| {cls} | {e['median_s']:.2f} s{host} | {e['evaluations']} | {without} | {dense} |")
         lines += ["", f"Target ≤ 2 s a garment; measured on {describe(extract.get('machine'))}.", ""]
     model = load("garment_model")
     if model:
         lines += ["## Garment models (`bench/bench_garment_model.py`)", "",
-                  "| class | held-out two-way distance | target | genus match | random samples valid | other |", "|---|---|---|---|---|---|"]
+                  "| class | held-out two-way distance | target | genus match | random samples valid | other |",
+                  "|---|---|---|---|---|---|"]
         for cls, e in model["classes"].items():
             r = e["reconstruction"]
             other = []
@@ -76,49 +83,58 @@ def main():
                 other.append(f"interpolation valid {e['interpolation_valid']:.0%}")
             if "retargeting_outside" in e:
                 other.append(f"retargeting outside body {min(e['retargeting_outside']):.1%} (worst of 5)")
-            lines.append(f"| {cls} | {r['mean_two_way_mm']:.2f} mm | ≤ {r['target_mm']} mm | {fmt(None if r['genus_match'] != r['genus_match'] else 100 * r['genus_match'], 0, '%')} | "
+            genus = fmt(None if r['genus_match'] != r['genus_match'] else 100 * r['genus_match'], 0, '%')
+            lines.append(f"| {cls} | {r['mean_two_way_mm']:.2f} mm | ≤ {r['target_mm']} mm | {genus} | "
                          f"{e['random_valid']:.0%} | {'; '.join(other)} |")
         lines.append("")
         for cls, e in model["classes"].items():
             per_type = ", ".join(f"{t} {v:.2f}" for t, v in e["reconstruction"]["per_type_mm"].items())
             settings = e.get("settings", {})
             lines.append(f"- {cls} per type (mm): {per_type}; {settings.get('per_type')} held-out garments per type at "
-                         f"{settings.get('resolution')}³, {settings.get('iterations')} z steps; {settings.get('random')} random samples; "
+                         f"{settings.get('resolution')}³, {settings.get('iterations')} z steps; "
+                         f"{settings.get('random')} random samples; "
                          f"on {describe(e.get('machine', model.get('machine')))}")
         lines.append("")
     training = load("train")
     if training:
         lines += ["## Training cost (`bench/bench_train.py`)", "",
-                  "A step's median time and the wardrobe's rate, each multiplied out to the recipe's iterations and garments "
-                  f"(data: the workers' start once, then the rate between a sample of {training['garments_timed']} garments "
+                  "A step's median time and the wardrobe's rate, each multiplied out to the recipe's iterations and "
+                  "garments (data: the workers' start once, then the rate between a sample of "
+                  f"{training['garments_timed']} garments "
                   f"and one of {3 * training['garments_timed']}).", "",
-                  "| class | iterations × points | step (as the recipe) | step (float32) | data | total (as the recipe) | total (float32) |",
+                  "| class | iterations × points | step (as the recipe) | step (float32) | data "
+                  "| total (as the recipe) | total (float32) |",
                   "|---|---|---|---|---|---|---|"]
         for cls, e in training["classes"].items():
             precision = "bfloat16 autocast" if e["recipe_bf16"] else "float32"
-            lines.append(f"| {cls} | {e['iterations']} × {e['points_per_garment']} | {e['step_recipe']['median_s']:.2f} s ({precision}) | "
-                         f"{e['step_float32']['median_s']:.2f} s | {60 * e['data_hours']:.0f} min | {e['hours_recipe']:.2f} h | {e['hours_float32']:.2f} h |")
-        lines += ["", f"All {len(training['classes'])} classes: **{training['total_hours_recipe']:.1f} h** as the recipes say, {training['total_hours_float32']:.1f} h "
+            lines.append(f"| {cls} | {e['iterations']} × {e['points_per_garment']} | "
+                         f"{e['step_recipe']['median_s']:.2f} s ({precision}) | "
+                         f"{e['step_float32']['median_s']:.2f} s | {60 * e['data_hours']:.0f} min | "
+                         f"{e['hours_recipe']:.2f} h | {e['hours_float32']:.2f} h |")
+        lines += ["", f"All {len(training['classes'])} classes: **{training['total_hours_recipe']:.1f} h** as the "
+                  f"recipes say, {training['total_hours_float32']:.1f} h "
                   f"in float32 (target ≤ {training['target_hours']:.0f} h), on {describe(training['machine'])}.", ""]
     fit = load("fit")
     if fit:
         s = fit["summary"]
         lines += ["## Scan fitting (`bench/bench_fit.py`)", ""]
         if any(recipe in s for recipe in ("scan", "scan-fast")):
-            lines += ["| recipe | time (median) | body error | scan → garment (median per class) |", "|---|---|---|---|"]
+            lines += ["| recipe | time (median) | body error | scan → garment (median per class) |",
+                      "|---|---|---|---|"]
             for recipe in ("scan", "scan-fast"):
                 if recipe in s:
                     per = ", ".join(f"{c} {v:.1f} mm" for c, v in s[recipe]["scan_to_garment_mm_median"].items())
                     stolen = s[recipe].get("cpu_stolen_share_median")
                     busy = "" if stolen is None else f" ({100 * stolen:.0f}% of the CPU taken by the host)"
-                    lines.append(f"| {recipe} | {s[recipe]['seconds_median']:.0f} s{busy} | {s[recipe]['body_error_mm_median']:.1f} mm | {per} |")
+                    lines.append(f"| {recipe} | {s[recipe]['seconds_median']:.0f} s{busy} | "
+                                 f"{s[recipe]['body_error_mm_median']:.1f} mm | {per} |")
             lines.append("")
         if "robust_success" in s:
-            lines.append(f"Arbitrary yaw / either up axis: {100 * s['robust_success']:.0f}% of {len(fit['robust'])} scans with body "
-                         "error ≤ 40 mm (target ≥ 95%).")
+            lines.append(f"Arbitrary yaw / either up axis: {100 * s['robust_success']:.0f}% of {len(fit['robust'])} "
+                         "scans with body error ≤ 40 mm (target ≥ 95%).")
         if "segmentation_accuracy_median" in s:
-            lines.append(f"Automatic segmentation: {100 * s['segmentation_accuracy_median']:.0f}% of vertices labelled as in the "
-                         f"truth (median of {len(fit['segment'])} unlabelled scans, worst "
+            lines.append(f"Automatic segmentation: {100 * s['segmentation_accuracy_median']:.0f}% of vertices "
+                         f"labelled as in the truth (median of {len(fit['segment'])} unlabelled scans, worst "
                          f"{100 * min(r['accuracy'] for r in fit['segment']):.0f}%; target ≥ 85%).")
         data = fit.get("data", "")
         source = (f"wardrobe scans made by the bench ({data.split(', ')[1]})" if data.startswith("made") else
@@ -130,13 +146,20 @@ def main():
     sizer = load(os.path.join("sizer-like", "report"))
     if sizer:
         lines += ["## Sizer-style benchmark (`smplicit-fit bench`)", "",
-                  f"{len(sizer['scans'])} scans ({sizer['settings'].get('data')}); full report with the paper's values beside ours "
+                  f"{len(sizer['scans'])} scans ({sizer['settings'].get('data')}); "
+                  "full report with the paper's values beside ours "
                   "in [results/sizer-like/report.md](results/sizer-like/report.md).", "",
-                  "| method | short lower | short upper | long lower | long upper | body error | time/scan |", "|---|---|---|---|---|---|---|"]
+                  "| method | short lower | short upper | long lower | long upper | body error | time/scan |",
+                  "|---|---|---|---|---|---|---|"]
         for method, m in sizer["summary"].items():
-            cells = " | ".join(fmt(m["table2"][c], 2) for c in ("short lower", "short upper", "long lower", "long upper"))
+            cells = " | ".join(fmt(m["table2"][c], 2)
+                               for c in ("short lower", "short upper", "long lower", "long upper"))
             lines.append(f"| {method} | {cells} | {fmt(m['body_error_mm'])} mm | {m['seconds_median']:.0f} s |")
         lines.append("")
+    history = os.path.join(HERE, "history.md")
+    if os.path.isfile(history):
+        with open(history) as handle:
+            lines += ["## History and per-machine notes", "", handle.read().rstrip("\n"), ""]
     with open(os.path.join(HERE, "RESULTS.md"), "w") as handle:
         handle.write("\n".join(lines) + "\n")
     print("\n".join(lines))

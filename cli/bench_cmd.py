@@ -12,13 +12,16 @@ from .progress import Progress
 
 def add_arguments(parser):
     source = parser.add_mutually_exclusive_group(required=True)
-    source.add_argument("--make", type=int, metavar="N", help="make N Sizer-like wardrobe scans with ground truth, then score them")
-    source.add_argument("--data", help="a folder of scans in the project's layout (scan_*/scan.ply, truth.npz, outfit.json)")
+    source.add_argument("--make", type=int, metavar="N",
+                        help="make N Sizer-like wardrobe scans with ground truth, then score them")
+    source.add_argument("--data",
+                        help="a folder of scans in the project's layout (scan_*/scan.ply, truth.npz, outfit.json)")
     source.add_argument("--sizer", help="a folder in the SIZER dataset's own layout")
     parser.add_argument("--out", required=True, help="report folder: report.md, report.json, PNG charts, contact sheet")
     parser.add_argument("--jobs", type=int, default=1, help="scans fitted in parallel processes (default 1)")
     parser.add_argument("--recipe", default="scan", help="recipe of the 'smplicit-fit' rows (default: scan)")
-    parser.add_argument("--fast-recipe", default="scan-fast", help="recipe of the 'smplicit-fit fast' rows (default: scan-fast)")
+    parser.add_argument("--fast-recipe", default="scan-fast",
+                        help="recipe of the 'smplicit-fit fast' rows (default: scan-fast)")
     parser.add_argument("--force", action="store_true", help="replace an existing --out folder")
 
 
@@ -32,10 +35,12 @@ def run(args):
     with staged_output(args.out, args.force) as staging:
         if args.make:
             with progress.bar(args.make, "making scans", unit="scan") as bar:
-                folders = make_data(os.path.join(staging, "data"), args.make, args.seed, args.jobs, on_progress=bar.update)
+                folders = make_data(os.path.join(staging, "data"), args.make, args.seed, args.jobs,
+                                    on_progress=bar.update)
             kind, data = "project", f"made with --make {args.make} --seed {args.seed}"
         elif args.data:
-            folders = sorted(os.path.join(args.data, d) for d in os.listdir(args.data) if os.path.isfile(os.path.join(args.data, d, "scan.ply")))
+            folders = sorted(os.path.join(args.data, d) for d in os.listdir(args.data)
+                             if os.path.isfile(os.path.join(args.data, d, "scan.ply")))
             if not folders:
                 raise InputError(f"--data: no scan folders (scan_*/scan.ply) in {args.data}")
             kind, data = "project", f"read from {args.data}"

@@ -7,7 +7,7 @@ import torch
 import trimesh
 
 from smplicit_fit import render
-from smplicit_fit.body import POSE_KINDS, load_body_model
+from smplicit_fit.body import load_body_model
 from smplicit_fit.errors import InputError
 
 from .output import staged_output
@@ -19,7 +19,8 @@ POSE_NAMES = {"t": "t_pose", "t_pose": "t_pose", "a_star": "a_star", "a": "a_pos
 def add_arguments(parser):
     parser.add_argument("--out", required=True, help="output folder (body.ply, preview.png, body.json)")
     parser.add_argument("--body", default="anny", help="body model: anny (default), smpl:FILE or smplx:FILE")
-    parser.add_argument("--shape", nargs="*", default=[], metavar="K=V", help="shape values, e.g. weight=0.8 height=0.3")
+    parser.add_argument("--shape", nargs="*", default=[], metavar="K=V",
+                        help="shape values, e.g. weight=0.8 height=0.3")
     parser.add_argument("--pose", default="t", choices=sorted(POSE_NAMES), help="t (T-pose), a_star, a_pose or rest")
     parser.add_argument("--force", action="store_true", help="replace an existing --out folder")
 

@@ -1,5 +1,6 @@
 """`smplicit-fit SCAN --out DIR`: fit a body and a separate mesh for every garment to a 3D scan."""
 import os
+import time
 
 from smplicit_fit.errors import InputError
 from smplicit_fit.fitting.fit import fit_scan
@@ -13,18 +14,28 @@ from .progress import Progress
 
 
 def add_arguments(parser):
-    parser.add_argument("scan", metavar="SCAN", help="scan file: PLY/OBJ mesh or point cloud (any units, any up axis)")
+    parser.add_argument("scan", metavar="SCAN",
+                        help="scan file: a .ply, .obj, .off or .stl mesh, or a .ply, .obj or .off point cloud "
+                        "(any units, any up axis)")
     parser.add_argument("--out", required=True, help="outfit folder to write")
-    parser.add_argument("--recipe", default="scan", help="scan (default), scan-fast, or a recipe file")
-    parser.add_argument("--garments", help=f"garments to fit, comma separated ({','.join(CLASSES)}); default: from the labels, or found")
-    parser.add_argument("--labels", help="per-vertex labels file (.npy or .txt): 0 skin, 1 upper, 2 pants, 3 skirt, 4 shoes, 5 hair")
+    parser.add_argument("--recipe", default="scan",
+                        help="scan (default), scan-fast, a recipe file, or an outfit.json (or its folder) to fit again")
+    parser.add_argument("--garments",
+                        help=f"garments to fit, comma separated ({','.join(CLASSES)}); "
+                             "default: from the labels, or found")
+    parser.add_argument("--labels",
+                        help="per-vertex labels file (.npy or .txt): "
+                             "0 skin, 1 upper, 2 pants, 3 skirt, 4 shoes, 5 hair")
     parser.add_argument("--joints", help="JSON of named 3D joints in the scan's frame, e.g. {\"left_knee\": [x, y, z]}")
-    parser.add_argument("--up", choices=("+x", "-x", "+y", "-y", "+z", "-z"), help="the scan's up axis (default: detected)")
+    parser.add_argument("--up", choices=("+x", "-x", "+y", "-y", "+z", "-z"),
+                        help="the scan's up axis (default: detected)")
     parser.add_argument("--units", choices=("m", "cm", "mm"), help="the scan's units (default: detected)")
     parser.add_argument("--body", default="anny", help="body model: anny (default), smpl:FILE or smplx:FILE")
-    parser.add_argument("--models", nargs="+", metavar="PATH", help="garment model files or `smplicit-fit train` folders to use "
+    parser.add_argument("--models", nargs="+", metavar="PATH",
+                        help="garment model files or `smplicit-fit train` folders to use "
                         "instead of the shipped ones (needed for a body other than Anny)")
-    parser.add_argument("--device", default="cpu", choices=("cpu", "cuda"), help="cpu (the only one the fitter uses so far)")
+    parser.add_argument("--device", default="cpu", choices=("cpu", "cuda"),
+                        help="cpu (the only one the fitter uses so far)")
     parser.add_argument("--force", action="store_true", help="replace an existing --out folder")
 
 
@@ -39,16 +50,19 @@ def run(args):
     progress = Progress(args.quiet)
     scan = read_scan(args.scan, labels=args.labels, up=args.up, units=args.units, seed=args.seed)
     bars = {}
+    last_report = [time.time()]  # a stage began when the one before it last reported (the first: at the fit's start)
 
     def on_progress(stage, iteration, iterations, loss):
         if stage not in bars:
             for bar in bars.values():
                 bar.close()
-            bars[stage] = progress.bar(iterations, stage, unit="it")
+            bars[stage] = progress.bar(iterations, stage, unit="it", started=last_report[0])
         bar = bars[stage]
         bar.n = iteration
-        bar.set_postfix_str(f"loss {loss:.4g}", refresh=False)
+        if loss is not None:  # stages that run no optimiser report no loss
+            bar.set_postfix_str(f"loss {loss:.4g}", refresh=False)
         bar.refresh()
+        last_report[0] = time.time()
 
     with staged_output(args.out, args.force) as staging:
         outfit = fit_scan(scan=scan, recipe=recipe, garments=garments, joints=args.joints, seed=args.seed,
@@ -60,7 +74,8 @@ def run(args):
         progress.say(f"note: {note}")
     for garment in outfit.garments:
         m = garment.metrics
-        progress.say(f"{garment.cls:6s} scan->garment {m['scan_to_garment_mm']:.1f} mm, garment->scan {m['garment_to_scan_mm']:.1f} mm")
+        progress.say(f"{garment.cls:6s} scan->garment {m['scan_to_garment_mm']:.1f} mm, "
+                     f"garment->scan {m['garment_to_scan_mm']:.1f} mm")
     print(f"outfit: {os.path.abspath(args.out)}  (preview: {os.path.join(args.out, 'preview.png')}, "
           f"{outfit.info['seconds']:.0f} s)")
     return 0

@@ -5,19 +5,20 @@ import importlib
 import signal
 import sys
 
+from smplicit_fit import __version__
 from smplicit_fit.errors import InputError
 
-# name -> (module under cli/ or None when not built yet, one-line help)
+# name -> (module of this package, or None when not built yet; one-line help)
 COMMANDS = {
-    "fit": ("cli.fit_cmd", "fit a body and separate garment meshes to a 3D scan (the main job)"),
+    "fit": (".fit_cmd", "fit a body and separate garment meshes to a 3D scan (the main job)"),
     "photos": (None, "photo set -> cameras -> scan -> fit (photogrammetry to avatar)"),
-    "bench": ("cli.bench_cmd", "Sizer-style benchmark: make or read scans, fit, score against baselines, report"),
-    "sample": ("cli.sample_cmd", "generate a garment from the garment model (prototype, latent code, PCA edits)"),
+    "bench": (".bench_cmd", "Sizer-style benchmark: make or read scans, fit, score against baselines, report"),
+    "sample": (".sample_cmd", "generate a garment from the garment model (prototype, latent code, PCA edits)"),
     "edit": (None, "change a fitted garment's cut or style, re-extract and re-pose it"),
     "repose": (None, "pose a fitted outfit (body and garments) anew"),
-    "train": ("cli.train_cmd", "train a garment model on the synthetic wardrobe"),
-    "wardrobe": ("cli.wardrobe_cmd", "synthesize procedural garments and labelled scans"),
-    "body": ("cli.body_cmd", "write the body model alone (shape, pose, preview)"),
+    "train": (".train_cmd", "train a garment model on the synthetic wardrobe"),
+    "wardrobe": (".wardrobe_cmd", "synthesize procedural garments and labelled scans"),
+    "body": (".body_cmd", "write the body model alone (shape, pose, preview)"),
 }
 
 
@@ -57,6 +58,7 @@ def build_parser(command: str | None = None):
         description="Fit a body plus separate, editable garment meshes to 3D scans of dressed people "
         "(SMPLicit method; Anny body by default). `smplicit-fit SCAN --out DIR` runs `fit`.",
     )
+    parser.add_argument("--version", action="version", version=f"smplicit-fit {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name, (module, summary) in COMMANDS.items():
         p = sub.add_parser(name, help=summary, description=summary)
@@ -64,7 +66,7 @@ def build_parser(command: str | None = None):
         if module is None:
             p.add_argument("rest", nargs=argparse.REMAINDER, help=argparse.SUPPRESS)
         elif name == command:
-            importlib.import_module(module).add_arguments(p)
+            importlib.import_module(module, __package__).add_arguments(p)
     return parser
 
 
@@ -93,7 +95,7 @@ def main(argv=None) -> int:
         return 2
     try:
         with _sigterm_raises():
-            return int(importlib.import_module(module).run(args) or 0)
+            return int(importlib.import_module(module, __package__).run(args) or 0)
     except InputError as error:
         print(f"smplicit-fit {args.command}: error: {error}", file=sys.stderr)
         return 1

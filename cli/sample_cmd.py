@@ -24,9 +24,11 @@ def add_arguments(parser):
     which.add_argument("--prototype", help="a named prototype (see --list)")
     which.add_argument("--z", help="a latent code, comma separated")
     which.add_argument("--random", action="store_true", help="a random draw from the stored latent distribution")
-    parser.add_argument("--pca", nargs="*", default=[], metavar="K=V", help="move along PCA direction K by V standard deviations")
+    parser.add_argument("--pca", nargs="*", default=[], metavar="K=V",
+                        help="move along PCA direction K by V standard deviations")
     parser.add_argument("--shape", nargs="*", default=[], metavar="K=V", help="body shape values")
-    parser.add_argument("--pose", default="a_pose", choices=("a_pose", "t_pose", "rest"), help="pose of the posed output")
+    parser.add_argument("--pose", default="a_pose", choices=("a_pose", "t_pose", "rest"),
+                        help="pose of the posed output")
     parser.add_argument("--resolution", type=int, default=256, help="effective grid resolution (default 256)")
     parser.add_argument("--model", help="a garment model file (default: the shipped one)")
     parser.add_argument("--list", action="store_true", help="list the prototypes and exit")
@@ -47,7 +49,8 @@ def choose_code(model, args) -> np.ndarray:
         z = latent.sample(np.random.default_rng(args.seed))[0]
     elif args.prototype:
         if args.prototype not in latent.prototypes:
-            raise InputError(f"no prototype {args.prototype!r}; the {model.cls} model has {', '.join(sorted(latent.prototypes))}")
+            raise InputError(f"no prototype {args.prototype!r}; the {model.cls} model has "
+                             f"{', '.join(sorted(latent.prototypes))}")
         z = latent.prototypes[args.prototype].copy()
     else:
         z = latent.mean.copy()
@@ -89,8 +92,9 @@ def run(args):
             body_canonical = body.canonical(shape, model.pose_kind)[0].numpy()
             body_posed = body.forward(shape, pose).vertices[0].numpy()
         os.makedirs(os.path.join(staging, "canonical"))
-        trimesh.Trimesh(mesh.vertices, mesh.faces, process=False).export(os.path.join(staging, "canonical", f"{args.cls}.ply"))
-        trimesh.Trimesh(body_canonical, body.faces, process=False).export(os.path.join(staging, "canonical", "body.ply"))
+        canonical = os.path.join(staging, "canonical")
+        trimesh.Trimesh(mesh.vertices, mesh.faces, process=False).export(os.path.join(canonical, f"{args.cls}.ply"))
+        trimesh.Trimesh(body_canonical, body.faces, process=False).export(os.path.join(canonical, "body.ply"))
         trimesh.Trimesh(posed.vertices, posed.faces, process=False).export(os.path.join(staging, f"{args.cls}.ply"))
         trimesh.Trimesh(body_posed, body.faces, process=False).export(os.path.join(staging, "body.ply"))
         colour = render.PALETTE[args.cls]
@@ -101,7 +105,8 @@ def run(args):
             views += render.render_views(drawables, ("front", "side"), 400)
         render.save_png(os.path.join(staging, "preview.png"), render.hstack(views))
         with open(os.path.join(staging, "garment.json"), "w") as handle:
-            json.dump({"class": args.cls, "z": z.tolist(), "z_cut": z[: model.cut_dim].tolist(), "z_style": z[model.cut_dim :].tolist(),
+            json.dump({"class": args.cls, "z": z.tolist(), "z_cut": z[: model.cut_dim].tolist(),
+                       "z_style": z[model.cut_dim :].tolist(),
                        "shape": dict(zip(body.shape_names, shape[0].tolist())), "pose": args.pose,
                        "resolution": args.resolution, "faces": int(len(mesh.faces))}, handle, indent=2)
     progress.say(f"wrote {args.out}/{args.cls}.ply (posed), canonical/{args.cls}.ply and preview.png")

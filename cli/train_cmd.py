@@ -20,8 +20,9 @@ from .progress import Progress
 def add_arguments(parser):
     parser.add_argument("cls", metavar="CLASS", help=f"garment class: {', '.join(CLASSES)}")
     parser.add_argument("--out", required=True, help="work folder: data/, checkpoint.pt, CLASS.pt, log.jsonl, loss.png")
-    parser.add_argument("--config", help="training recipe (default: recipes/train-CLASS.toml)")
-    parser.add_argument("--body", help="body model to train for: anny, smpl:FILE or smplx:FILE (default: the recipe's, anny)")
+    parser.add_argument("--config", help="training recipe (default: the shipped smplicit_fit/recipes/train-CLASS.toml)")
+    parser.add_argument("--body",
+                        help="body model to train for: anny, smpl:FILE or smplx:FILE (default: the recipe's, anny)")
     parser.add_argument("--data", help="an existing wardrobe garments folder to train on (default: make OUT/data)")
     parser.add_argument("--device", default="cpu", choices=("cpu", "cuda"), help="cpu (default) or cuda when present")
     parser.add_argument("--jobs", type=int, default=2, help="processes for making the data (default 2)")
@@ -30,7 +31,8 @@ def add_arguments(parser):
 
 def _make_data(recipe, folder, jobs, progress):
     """The recipe's training garments, made once; a folder made with other settings is refused."""
-    wanted = {"class": recipe.cls, "garments": recipe.data.garments, "seed": recipe.data.seed, "per_body": recipe.data.per_body}
+    wanted = {"class": recipe.cls, "garments": recipe.data.garments, "seed": recipe.data.seed,
+              "per_body": recipe.data.per_body}
     if recipe.data.boundary_share:  # recorded only when used, so that folders made before it still count
         wanted["boundary_share"] = recipe.data.boundary_share
     if recipe.data.boundary_types:
@@ -65,8 +67,8 @@ def run(args):
     recipe.body = load_body_model(args.body or recipe.body).name  # a checked spec, its path made absolute
     progress = Progress(args.quiet)
     if recipe.train.bf16 and args.device == "cpu" and not bf16_helps():
-        progress.say("note: the recipe trains under bfloat16 autocast, which this CPU emulates (no AMX or AVX-512 BF16): "
-                     "its steps run 1.6x to 14x slower than float32 steps on the CPUs measured; the recipe is followed as written")
+        progress.say("note: the recipe trains under bfloat16 autocast, which this CPU emulates (no AMX or AVX-512 "
+                     "BF16): its steps run several times slower than float32 steps; the recipe is followed as written")
     if args.force and os.path.isdir(args.out):
         shutil.rmtree(args.out)
     os.makedirs(args.out, exist_ok=True)

@@ -4,11 +4,11 @@ import os
 
 import numpy as np
 
+from smplicit_fit import render
 from smplicit_fit.body import load_body_model
 from smplicit_fit.errors import InputError
 from smplicit_fit.wardrobe import catalog, contact_sheet, dataset, scans
 from smplicit_fit.wardrobe.scan_folder import write_scan_folder
-from smplicit_fit import render
 
 from .output import staged_output
 from .progress import Progress
@@ -18,7 +18,8 @@ def add_arguments(parser):
     parser.add_argument("--out", required=True, help="output folder")
     parser.add_argument("--n", type=int, default=0, help="number of garments to make")
     parser.add_argument(
-        "--classes", default=",".join(catalog.CATALOG), help=f"garment classes, comma separated (default: all of {','.join(catalog.CATALOG)})"
+        "--classes", default=",".join(catalog.CATALOG),
+        help=f"garment classes, comma separated (default: all of {','.join(catalog.CATALOG)})"
     )
     parser.add_argument("--scans", type=int, default=0, help="number of labelled scans to make")
     parser.add_argument("--points", type=int, default=dataset.SAMPLE_POINTS, help="distance samples per garment")
@@ -85,7 +86,8 @@ def _make_scans(body, args, staging, progress):
             bar.update(1)
     results.sort(key=lambda r: r[0])
     captions = [f"{r[2]['name']}: " + "+".join(t for _, t in r[2]["outfit"]) for r in results]
-    render.save_png(os.path.join(staging, "scans.png"), render.contact_sheet([r[1] for r in results], 4, captions, tile_height=240))
+    sheet = render.contact_sheet([r[1] for r in results], 4, captions, tile_height=240)
+    render.save_png(os.path.join(staging, "scans.png"), sheet)
     with open(os.path.join(folder, "index.json"), "w") as handle:
         json.dump({"seed": args.seed, "scans": [r[2] for r in results]}, handle, indent=1)
     progress.say(f"{args.scans} labelled scans in {args.out}/scans/, contact sheet {args.out}/scans.png")

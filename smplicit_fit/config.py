@@ -76,19 +76,21 @@ def from_dict(cls, data: dict, where: str = ""):
     return cls(**values)
 
 
-def load_toml(path: str, cls):
+def read_toml(path: str) -> dict:
+    """The parsed TOML file; a missing or malformed file is a one-line InputError."""
     try:
         with open(path, "rb") as handle:
-            data = tomllib.load(handle)
+            return tomllib.load(handle)
     except FileNotFoundError:
         raise InputError(f"file not found: {path}")
     except tomllib.TOMLDecodeError as error:
         raise InputError(f"{path} is not valid TOML: {error}")
+
+
+def load_toml(path: str, cls):
+    """An instance of dataclass `cls` from a TOML file, checked key by key."""
+    data = read_toml(path)
     try:
         return from_dict(cls, data)
     except InputError as error:
         raise InputError(f"{path}: {error}")
-
-
-def to_dict(instance) -> dict:
-    return dataclasses.asdict(instance)

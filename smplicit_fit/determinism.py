@@ -3,7 +3,7 @@
 Torch's CPU index_put with accumulate (the backward of every `x[index]`) adds with atomics across threads, so
 two same-seed fits differ by a rounding in some gradient; Adam's normalised steps grow that to 1e-3 in a
 garment code within 40 iterations. The sorted kernels torch switches to in deterministic mode add in a fixed
-order. Measured on the example scan (default recipe, 2 threads): 53 / 49 s against 55 / 52 s without."""
+order, at a small cost in time."""
 import contextlib
 
 import torch

@@ -21,6 +21,7 @@ import trimesh
 from . import __version__, render
 from .errors import InputError
 from .garment_classes import CLASSES
+from .geometry.transforms import apply_transform
 
 FORMAT = 1
 
@@ -51,6 +52,10 @@ class GarmentFit:
 
 @dataclass
 class Outfit:
+    """A fitted body and its garments: posed meshes in the scan file's frame and units, canonical meshes in the
+    canonical frame (metres, y up, facing +z), parameters, labels (V,) in the scan's vertex order, and `info`
+    (the whole recipe, per-stage reports, notes, seed, timings). `save(folder)` / `Outfit.load(folder)`."""
+
     body_model: str
     shape: list
     pose: list  # (J, 3) axis-angles relative to the T-pose, canonical frame
@@ -89,7 +94,8 @@ class Outfit:
         """Write the folder's files (into an existing, empty folder; the CLI stages and renames it)."""
         os.makedirs(os.path.join(folder, "canonical"), exist_ok=True)
         trimesh.Trimesh(self.body_vertices, self.body_faces, process=False).export(os.path.join(folder, "body.ply"))
-        trimesh.Trimesh(self.body_canonical, self.body_faces, process=False).export(os.path.join(folder, "canonical", "body.ply"))
+        trimesh.Trimesh(self.body_canonical, self.body_faces, process=False).export(
+            os.path.join(folder, "canonical", "body.ply"))
         scene = trimesh.Scene()
         scene.add_geometry(_coloured(self.body_vertices, self.body_faces, render.PALETTE["skin"]), geom_name="body")
         for g in self.garments:
@@ -113,7 +119,8 @@ class Outfit:
         if scan is not None:
             vertices, faces, labels = scan
             colours = render.label_colors(labels) if labels is not None else None
-            drawables.insert(0, [render.Drawable(vertices, faces, color=render.PALETTE["scan"], vertex_colors=colours, point_radius_px=1.2)])
+            drawables.insert(0, [render.Drawable(vertices, faces, color=render.PALETTE["scan"], vertex_colors=colours,
+                                                 point_radius_px=1.2)])
         # Views are taken in the canonical frame, so the scan's frame is undone for rendering.
         to_canonical = np.linalg.inv(self.to_scan)
         groups = [[_in_frame(d, to_canonical) for d in group] for group in drawables]
@@ -126,6 +133,7 @@ class Outfit:
 
     @classmethod
     def load(cls, folder: str) -> "Outfit":
+        """The outfit a `save` wrote; a folder that is not one is a one-line InputError."""
         problems = validate_folder(folder)
         if problems:
             raise InputError(f"{folder} is not a valid outfit folder: {problems[0]}")
@@ -137,13 +145,15 @@ class Outfit:
         for g in record["garments"]:
             posed = trimesh.load(os.path.join(folder, g["files"]["posed"]), process=False)
             canonical = trimesh.load(os.path.join(folder, g["files"]["canonical"]), process=False)
-            garments.append(GarmentFit(g["class"], g["z"], len(g["z_cut"]), np.asarray(posed.vertices), np.asarray(posed.faces),
-                                       np.asarray(canonical.vertices), np.asarray(canonical.faces), g["canonical_pose"], g["metrics"]))
+            garments.append(GarmentFit(g["class"], g["z"], len(g["z_cut"]), np.asarray(posed.vertices),
+                                       np.asarray(posed.faces), np.asarray(canonical.vertices),
+                                       np.asarray(canonical.faces), g["canonical_pose"], g["metrics"]))
         labels_path = os.path.join(folder, "labels.npy")
         info = {k: v for k, v in record.items() if k not in ("format", "smplicit_fit_version", "body", "garments")}
         return cls(
             record["body"]["model"], record["body"]["shape"], record["body"]["pose"], record["body"]["translation"],
-            np.asarray(record["body"]["to_scan"]), np.asarray(body.vertices), np.asarray(body.faces), np.asarray(body_canonical.vertices),
+            np.asarray(record["body"]["to_scan"]), np.asarray(body.vertices), np.asarray(body.faces),
+            np.asarray(body_canonical.vertices),
             garments, np.load(labels_path) if os.path.exists(labels_path) else None, info,
         )
 
@@ -188,5 +198,5 @@ def _coloured(vertices, faces, colour):
 
 
 def _in_frame(drawable, matrix):
-    vertices = np.asarray(drawable.vertices) @ matrix[:3, :3].T + matrix[:3, 3]
+    vertices = apply_transform(matrix, drawable.vertices)
     return render.Drawable(vertices, drawable.faces, drawable.color, drawable.vertex_colors, drawable.point_radius_px)

@@ -80,7 +80,7 @@ def render(drawables, view="front", height=480, bounds=None, background=(255, 25
 
 def render_views(drawables, views, height=480, bounds=None, background=(255, 255, 255), margin=0.04):
     """`render` of the same drawables from each of `views`. The meshes are joined, and their ray-casting
-    structure and normals built, once for all views: that is 0.7 s of a 1.3 s view of a 280k-face scene."""
+    structure and normals built, once for all views: the larger part of one view's time."""
     drawables = [d for d in drawables if len(d.vertices)]
     meshes = [d for d in drawables if d.faces is not None and len(d.faces)]
     clouds = [d for d in drawables if d.faces is None or not len(d.faces)]

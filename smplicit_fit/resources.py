@@ -1,10 +1,11 @@
-"""Where the project's shipped files live (recipes next to the package in a checkout or an editable install)."""
-import os
+"""Where the project's shipped files live: package data inside smplicit_fit, found through importlib.resources so
+that a checkout, an editable install and an installed wheel all find the same files."""
+from importlib.resources import files
 
-PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
-RECIPES_DIR = os.path.join(os.path.dirname(PACKAGE_DIR), "recipes")
+RECIPES = files(__package__) / "recipes"
+RECIPES_DIR = str(RECIPES)
 
 
 def recipe_path(name: str) -> str:
     """Path of a shipped recipe file, e.g. recipe_path('train-upper.toml')."""
-    return os.path.join(RECIPES_DIR, name)
+    return str(RECIPES / name)

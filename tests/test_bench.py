@@ -79,7 +79,8 @@ def test_sizer_reader_errors(tmp_path):
 
 def test_report_table_layout():
     def method_scores(value):
-        return {"classes": {"upper": {"to_surface_mm": value, "to_scan_mm": value}, "pants": {"to_surface_mm": 2 * value, "to_scan_mm": 1}},
+        return {"classes": {"upper": {"to_surface_mm": value, "to_scan_mm": value},
+                            "pants": {"to_surface_mm": 2 * value, "to_scan_mm": 1}},
                 "seconds": 10, "body_error_mm": 12.0}
 
     scans = [{"name": f"s{k}", "sleeves": sleeve, "methods": {m: method_scores(k + 1.0) for m in
@@ -91,6 +92,7 @@ def test_report_table_layout():
     assert row["short upper"] == 1.0 and row["long lower"] == 4.0
 
 
+@pytest.mark.slow
 def test_two_scan_bench_writes_a_well_formed_report(tmp_path):
     from smplicit_fit.bench.run import make_data, run_bench
     from smplicit_fit.wardrobe.scans import ScanOptions
@@ -103,7 +105,8 @@ def test_two_scan_bench_writes_a_well_formed_report(tmp_path):
     for name in ("report.md", "report.json", "table2.png", "contact_sheet.png"):
         assert (tmp_path / name).exists(), name
     data = json.loads((tmp_path / "report.json").read_text())
-    assert len(data["scans"]) == 2 and set(data["summary"]) == {"body only", "body + offsets", "smplicit-fit", "smplicit-fit fast"}
+    assert len(data["scans"]) == 2
+    assert set(data["summary"]) == {"body only", "body + offsets", "smplicit-fit", "smplicit-fit fast"}
     text = (tmp_path / "report.md").read_text()
     assert "| smplicit-fit |" in text and "paper, real SIZER scans" in text
     upper = [s["methods"]["smplicit-fit"]["classes"]["upper"]["to_surface_mm"] for s in data["scans"]]
@@ -120,7 +123,8 @@ def test_two_scan_bench_writes_a_well_formed_report(tmp_path):
 def test_cpu_model_adds_family_and_model_only_to_a_generic_name(tmp_path, name, expected):
     from smplicit_fit.bench.machine import cpu_model
 
-    block = f"processor\t: 0\ncpu family\t: 25\nmodel\t\t: 17\nmodel name\t: {name}\n\nprocessor\t: 1\nmodel name\t: other\n"
+    block = (f"processor\t: 0\ncpu family\t: 25\nmodel\t\t: 17\nmodel name\t: {name}\n\n"
+             "processor\t: 1\nmodel name\t: other\n")
     (tmp_path / "cpuinfo").write_text(block)
     assert cpu_model(str(tmp_path / "cpuinfo")) == expected
 
@@ -134,7 +138,8 @@ def test_training_bench_keeps_only_earlier_classes_timed_here_with_the_recipe_as
     from smplicit_fit.garments.training import TrainingRecipe
     from smplicit_fit.resources import recipe_path
 
-    spec = importlib.util.spec_from_file_location("bench_train", os.path.join(os.path.dirname(__file__), "..", "bench", "bench_train.py"))
+    spec = importlib.util.spec_from_file_location(
+        "bench_train", os.path.join(os.path.dirname(__file__), "..", "bench", "bench_train.py"))
     bench_train = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(bench_train)
 
@@ -142,7 +147,8 @@ def test_training_bench_keeps_only_earlier_classes_timed_here_with_the_recipe_as
         recipe = load_toml(recipe_path(f"train-{cls}.toml"), TrainingRecipe)
         return {**bench_train.recipe_fields(recipe), "hours_recipe": 1.0, "hours_float32": 1.0, **changed}
 
-    earlier = {"machine": bench_train.machine(), "classes": {"pants": row("pants"), "skirt": row("skirt", points_per_garment=1)}}
+    earlier = {"machine": bench_train.machine(),
+               "classes": {"pants": row("pants"), "skirt": row("skirt", points_per_garment=1)}}
     path = tmp_path / "train.json"
     path.write_text(json.dumps(earlier))
     monkeypatch.setattr(bench_train, "RESULT_PATH", str(path))

@@ -122,10 +122,13 @@ def test_posed_and_canonical_in_one_batch_equal_separate_calls(anny_body, tmp_pa
     else:
         body = anny_body
     shape = body.default_shape().requires_grad_(True)
-    pose = (plausible_pose(body, body.default_shape()) if spec == "anny" else body.zero_pose() + 0.1).requires_grad_(True)
+    pose = (plausible_pose(body, body.default_shape()) if spec == "anny"
+            else body.zero_pose() + 0.1).requires_grad_(True)
     transl = torch.tensor([[0.1, 0.9, -0.2]])
     posed, canonical = body.posed_and_canonical(shape, pose, transl, ["t_pose", "a_star"])
-    for got, want in [(posed, body.forward(shape, pose, transl))] + [(canonical[k], body.canonical_output(shape, k)) for k in canonical]:
+    pairs = [(posed, body.forward(shape, pose, transl))]
+    pairs += [(canonical[k], body.canonical_output(shape, k)) for k in canonical]
+    for got, want in pairs:
         for a, b in zip(got, want):
             assert torch.allclose(a, b, rtol=0, atol=1e-6)
     (posed.vertices.sum() + canonical["a_star"].transforms.sum()).backward()

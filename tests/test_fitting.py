@@ -12,6 +12,7 @@ import pytest
 import torch
 import trimesh
 
+from smplicit_fit.errors import InputError
 from smplicit_fit.fitting.fit import fit_scan
 from smplicit_fit.fitting.recipe import load_recipe
 from smplicit_fit.garment_classes import LABELS
@@ -23,9 +24,12 @@ from smplicit_fit.scans import read_scan, write_scan_ply
 from smplicit_fit.wardrobe import scans
 from smplicit_fit.wardrobe.scan_folder import write_scan_folder
 
+pytestmark = pytest.mark.slow  # every test here fits a scan (the module's fixtures share one fit)
+
 TINY = os.path.join(os.path.dirname(__file__), "data", "tiny.toml")
 OPTIONS = scans.ScanOptions(views=16, ray_spacing=0.008, poisson_depth=7, target_vertices=12000, holes=1, noise=0.001,
-                            shoes_probability=0.0, hair_probability=0.0, two_layers_probability=0.0, skirt_probability=0.0)
+                            shoes_probability=0.0, hair_probability=0.0, two_layers_probability=0.0,
+                            skirt_probability=0.0)
 
 
 @pytest.fixture(scope="module")
@@ -71,9 +75,20 @@ def test_outfit_folder_validates_and_reloads(fitted, scan_folder, tmp_path):
     again = Outfit.load(str(folder))
     assert [g.cls for g in again.garments] == [g.cls for g in fitted.garments]
     assert np.allclose(again.body_vertices, fitted.body_vertices, atol=1e-5)
+    assert np.allclose(again.shape, fitted.shape) and np.allclose(again.pose, fitted.pose)
+    assert np.allclose(again.translation, fitted.translation) and np.array_equal(again.labels, fitted.labels)
+    for a, b in zip(again.garments, fitted.garments):
+        assert np.allclose(a.z, b.z) and np.array_equal(a.faces, b.faces) and a.metrics == b.metrics
+        assert np.allclose(a.vertices, b.vertices, atol=1e-5)
+        assert np.allclose(a.canonical_vertices, b.canonical_vertices, atol=1e-5)
     record = json.loads((folder / "outfit.json").read_text())
     assert len(record["garments"][0]["z_cut"]) == 6 and len(record["garments"][0]["z_style"]) == 12
-    assert [s["name"] for s in record["stages"]] == ["placement", "body", "garments", "refine"]
+    # A labelled scan: the segment, hair and relabel stages leave it as it is and report nothing.
+    assert [s["name"] for s in record["stages"]] == ["placement", "body", "choose", "garments", "refine", "extract",
+                                                     "layering"]
+    # The record holds the whole recipe: the fit can be run again from it.
+    assert load_recipe(str(folder / "outfit.json")) == load_recipe(TINY)
+    assert load_recipe(str(folder)).record() == record["recipe"]
     (folder / "upper.ply").unlink()
     assert any("upper.ply" in p for p in validate_folder(str(folder)))
 
@@ -101,28 +116,46 @@ def test_same_seed_same_outfit(scan_folder, fitted):
     again = fit_scan(str(scan_folder / "scan.ply"), recipe=TINY, seed=0)
     other = fit_scan(str(scan_folder / "scan.ply"), recipe=TINY, seed=1)
     assert np.array_equal(again.shape, fitted.shape) and np.array_equal(again.pose, fitted.pose)
+    assert np.array_equal(again.translation, fitted.translation)
+    assert np.array_equal(again.body_vertices, fitted.body_vertices) and np.array_equal(again.labels, fitted.labels)
+    assert [g.cls for g in again.garments] == [g.cls for g in fitted.garments]
     for a, b in zip(again.garments, fitted.garments):
         assert np.array_equal(a.z, b.z)
+        assert np.array_equal(a.vertices, b.vertices) and np.array_equal(a.faces, b.faces)
     assert np.abs(np.asarray(other.pose) - np.asarray(fitted.pose)).max() > 1e-3
+    assert not np.array_equal(other.garments[0].z, fitted.garments[0].z)
     assert not torch.are_deterministic_algorithms_enabled()  # the caller's setting is back
 
 
-@pytest.mark.parametrize("segment_stages", [0, 2])
-def test_unlabelled_scan_is_segmented(scan_folder, segment_stages):
-    """Without a segment stage the first garment stage segments the scan; a second one replaces the
-    first's labels and notes."""
-    scan = read_scan(str(scan_folder / "scan.ply"))
-    truth = scan.labels.copy()
+def _with_segment_stages(count: int):
+    """The tiny recipe with `count` segment stages after its body stage."""
     recipe = load_recipe(TINY)
     segment = next(s for s in recipe.stages if s.kind == "segment")
     others = [s for s in recipe.stages if s.kind != "segment"]
-    recipe.stages = others[:2] + [segment] * segment_stages + others[2:]
+    recipe.stages = others[:2] + [segment] * count + others[2:]
+    return recipe
+
+
+@pytest.mark.parametrize("segment_stages", [1, 2])
+def test_unlabelled_scan_is_segmented(scan_folder, segment_stages):
+    """The segment stage labels an unlabelled scan; a second one replaces the first's labels and notes."""
+    scan = read_scan(str(scan_folder / "scan.ply"))
+    truth = scan.labels.copy()
+    recipe = _with_segment_stages(segment_stages)
     outfit = fit_scan(scan=dataclasses.replace(scan, labels=None), recipe=recipe, seed=0)
     assert outfit.labels is not None and len(outfit.labels) == len(truth)
     assert np.mean(outfit.labels == truth) > 0.7
     assert sum("segmented" in note for note in outfit.info["notes"]) == 1
     assert not any("lowered under" in note for note in outfit.info["notes"])  # its own labels are not trusted for that
     assert [s["kind"] for s in outfit.info["stages"]].count("segment") == segment_stages
+
+
+def test_an_unlabelled_scan_and_a_recipe_that_never_segments_it_is_a_clear_error(scan_folder):
+    scan = dataclasses.replace(read_scan(str(scan_folder / "scan.ply")), labels=None)
+    recipe = _with_segment_stages(0)
+    recipe.stages = [s for s in recipe.stages if s.kind != "hair"]
+    with pytest.raises(InputError, match="no labels and the recipe segments it in no stage before 'choose'"):
+        fit_scan(scan=scan, recipe=recipe, seed=0)
 
 
 def test_awkward_scans_still_fit(scan_folder, tmp_path):
@@ -144,8 +177,9 @@ def test_awkward_scans_still_fit(scan_folder, tmp_path):
 def test_cli_fit_stopped_by_sigterm_removes_its_hidden_folder(scan_folder, tmp_path):
     """`timeout` and job schedulers stop a run with SIGTERM: the staged folder goes, as on Ctrl-C."""
     runs = tmp_path / "runs"
-    process = subprocess.Popen([sys.executable, "-m", "cli.main", str(scan_folder / "scan.ply"), "--out", str(runs / "outfit"),
-                                "--recipe", TINY, "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    process = subprocess.Popen([sys.executable, "-m", "smplicit_fit.cli.main", str(scan_folder / "scan.ply"),
+                                "--out", str(runs / "outfit"), "--recipe", TINY, "--quiet"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.monotonic() + 300
     while not list(runs.glob(".outfit.partial-*")):
         assert process.poll() is None, process.communicate()[1]
@@ -160,7 +194,8 @@ def test_cli_fit_stopped_by_sigterm_removes_its_hidden_folder(scan_folder, tmp_p
 
 def test_cli_fit_writes_an_outfit(scan_folder, tmp_path):
     out = tmp_path / "outfit"
-    result = subprocess.run([sys.executable, "-m", "cli.main", str(scan_folder / "scan.ply"), "--out", str(out), "--recipe", TINY, "--quiet"],
+    result = subprocess.run([sys.executable, "-m", "smplicit_fit.cli.main", str(scan_folder / "scan.ply"),
+                             "--out", str(out), "--recipe", TINY, "--quiet"],
                             capture_output=True, text=True, timeout=600)
     assert result.returncode == 0, result.stderr
     assert validate_folder(str(out)) == []

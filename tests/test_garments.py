@@ -10,7 +10,7 @@ from smplicit_fit.garments import extract
 from smplicit_fit.garments.generate import extraction_settings, garment_mesh, mirror_x, pose_mesh
 from smplicit_fit.garments.model import GarmentModel, LatentSpace, load_garment_model, shipped_model_path
 from smplicit_fit.garments.network import CutEncoder, GarmentDecoder
-from smplicit_fit.wardrobe.mesh_ops import euler_characteristic, shell_genus
+from smplicit_fit.geometry.mesh_ops import euler_characteristic, shell_genus
 
 from .mesh_checks import edge_stretch
 
@@ -126,20 +126,23 @@ def test_loaded_models_are_folded_and_round_trip_through_save(tmp_path):
     points, z = torch.randn(1, 200, 3) * 0.2, torch.as_tensor(model.latent.mean, dtype=torch.float32)[None]
     bias = torch.randn(1, 128)
     with torch.no_grad():
-        assert torch.equal(model.decoder(points, bias, z[:, :6], z[:, 6:]), again.decoder(points, bias, z[:, :6], z[:, 6:]))
+        assert torch.equal(model.decoder(points, bias, z[:, :6], z[:, 6:]),
+                           again.decoder(points, bias, z[:, :6], z[:, 6:]))
 
 
+@pytest.mark.slow
 def test_tiny_model_overfits_one_garment():
     """A small decoder learns one garment's distance field in a few hundred steps."""
     torch.manual_seed(0)
     rng = np.random.default_rng(0)
     cap = trimesh.creation.icosphere(subdivisions=3, radius=0.15)
     faces = cap.faces[cap.vertices[cap.faces].mean(1)[:, 1] < 0.05]
-    from smplicit_fit.wardrobe.fields import MeshDistance
+    from smplicit_fit.geometry.distance import MeshDistance
 
     surface = trimesh.sample.sample_surface(trimesh.Trimesh(cap.vertices, faces), 3000, seed=0)[0]
     points = np.concatenate([rng.uniform(-0.25, 0.25, (3000, 3)), surface + rng.normal(0, 0.01, (3000, 3))])
-    target = torch.as_tensor(np.minimum(MeshDistance(cap.vertices, faces).unsigned(points), 0.1), dtype=torch.float32)[None]
+    target = torch.as_tensor(np.minimum(MeshDistance(cap.vertices, faces).unsigned(points), 0.1),
+                             dtype=torch.float32)[None]
     points = torch.as_tensor(points, dtype=torch.float32)[None]
     net = GarmentDecoder(n_clusters=4, cut_dim=2, style_dim=2, widths=(128, 128))
     clusters = torch.zeros(1, 4, 3)
@@ -314,6 +317,7 @@ def test_mirror_keeps_orientation():
     assert n0[2] * n1[2] > 0 and np.all(mirrored[:, 0] < 0)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("cls", CLASSES)
 def test_shipped_weights_load_and_prototypes_have_their_topology(anny_body, cls):
     if not __import__("os").path.exists(shipped_model_path(cls)):
@@ -381,7 +385,8 @@ def test_a_posed_skirt_keeps_its_midline_closed(anny_body):
 def test_jacket_prototype_has_its_front_opening(anny_body):
     """The upper recipe's edge samples on jackets open its front (closed without them: genus 3)."""
     model = load_garment_model("upper")
-    mesh = garment_mesh(model, anny_body, anny_body.default_shape(), torch.as_tensor(model.latent.prototypes["jacket"]), resolution=128)
+    mesh = garment_mesh(model, anny_body, anny_body.default_shape(), torch.as_tensor(model.latent.prototypes["jacket"]),
+                        resolution=128)
     assert shell_genus(mesh.vertices, mesh.faces) == SHELL_GENUS["upper"]["jacket"]
 
 
@@ -413,16 +418,17 @@ def test_training_resumes_to_the_same_model_and_standardises_the_cut_codes(tmp_p
 def test_train_says_when_its_bfloat16_is_emulated(tmp_path, monkeypatch, capsys, hardware):
     """A recipe asking for bfloat16 autocast is followed as written, and on a CPU without bfloat16 hardware
     the command says first that its steps will be slow there."""
-    import cli.train_cmd
-    from cli.main import main
+    import smplicit_fit.cli.train_cmd
+    from smplicit_fit.cli.main import main
     from smplicit_fit.wardrobe import dataset
 
     data = str(tmp_path / "data")
     dataset.generate_garments(data, 2, ["shoes"], seed=3, jobs=1, garments_per_body=2, n_points=2000)
     recipe = tmp_path / "bf16.toml"
     recipe.write_text('cls = "shoes"\n[data]\ngarments = 2\nseed = 3\nper_body = 2\npoints = 2000\n'
-                      "[train]\niterations = 2\nbatch_garments = 2\npoints_per_garment = 128\nbf16 = true\nthreads = 1\n")
-    monkeypatch.setattr(cli.train_cmd, "bf16_helps", lambda: hardware)
+                      "[train]\niterations = 2\nbatch_garments = 2\npoints_per_garment = 128\n"
+                      "bf16 = true\nthreads = 1\n")
+    monkeypatch.setattr(smplicit_fit.cli.train_cmd, "bf16_helps", lambda: hardware)
     assert main(["train", "shoes", "--data", data, "--config", str(recipe), "--out", str(tmp_path / "run")]) == 0
     said = capsys.readouterr().err
     assert ("emulates" in said) == (not hardware)
@@ -430,7 +436,7 @@ def test_train_says_when_its_bfloat16_is_emulated(tmp_path, monkeypatch, capsys,
 
 
 def test_train_refuses_boundary_samples_for_a_type_the_class_has_not(tmp_path, capsys):
-    from cli.main import main
+    from smplicit_fit.cli.main import main
 
     recipe = tmp_path / "edges.toml"
     recipe.write_text('cls = "shoes"\n[data]\ngarments = 2\nboundary_share = 0.3\nboundary_types = ["jacket"]\n')

@@ -1,6 +1,5 @@
 """Garments worn under others are kept under them (fitting.layering), and the canonical meshes follow."""
 import numpy as np
-import torch
 import trimesh
 
 from smplicit_fit.fitting import layering

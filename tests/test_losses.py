@@ -2,9 +2,10 @@ import numpy as np
 import torch
 from scipy.spatial import cKDTree
 
-from smplicit_fit.fitting.losses import CM2, BodyTerms, geman_mcclure, vertex_normals
+from smplicit_fit.fitting.losses import CM2, BodyTerms, geman_mcclure
 from smplicit_fit.fitting.state import FitState
 from smplicit_fit.fitting.target import ScanTarget
+from smplicit_fit.geometry.normals import vertex_normals
 
 # Metres between the body and the scan made from it: small, as the body's fingers are thinner than two of it.
 OFFSET = 0.005
@@ -66,7 +67,8 @@ def test_free_space_below_shorts_reaches_down_to_the_soles():
     from smplicit_fit.garment_classes import D_MAX, LABELS
 
     rng = np.random.default_rng(0)
-    legs = np.concatenate([np.column_stack([np.full(900, x), np.linspace(-0.9, 0.0, 900), np.zeros(900)]) for x in (-0.1, 0.1)])
+    legs = np.concatenate([np.column_stack([np.full(900, x), np.linspace(-0.9, 0.0, 900), np.zeros(900)])
+                           for x in (-0.1, 0.1)])
     torso = np.column_stack([rng.uniform(-0.15, 0.15, 1500), rng.uniform(0.0, 0.6, 1500), rng.uniform(-0.1, 0.1, 1500)])
     points = np.concatenate([legs, torso])
     labels = np.zeros(len(points), np.uint8)
@@ -109,7 +111,8 @@ def test_seen_through_samples_lie_in_front_of_bare_skin_only():
     from smplicit_fit.garment_classes import LABELS
 
     rng = np.random.default_rng(0)
-    points = np.column_stack([rng.uniform(-0.2, 0.2, 4000), rng.uniform(-0.3, 0.5, 4000), rng.uniform(-1e-3, 1e-3, 4000)])
+    points = np.column_stack([rng.uniform(-0.2, 0.2, 4000), rng.uniform(-0.3, 0.5, 4000),
+                              rng.uniform(-1e-3, 1e-3, 4000)])
     labels = np.where(np.abs(points[:, 0]) > 0.05, LABELS["upper"], LABELS["skin"]).astype(np.uint8)
     labels[points[:, 1] < 0.0] = LABELS["pants"]
     target = _labelled_target(points, labels)
@@ -139,19 +142,21 @@ def test_false_cloth_counts_only_a_shell_where_the_garment_is_known_absent():
     assert float(none_far) == 0.0 and none_far.requires_grad
 
 
-def test_garment_samples_without_the_seen_ones_are_drawn_as_before():
-    """A stage without the false-cloth term draws exactly the surface and free-space samples it drew before
-    the term existed: the seen samples come from their own generator."""
-    from smplicit_fit.fitting.stages import GarmentSamples
+def test_garment_samples_without_the_seen_ones_are_drawn_alike():
+    """A stage without the false-cloth term draws exactly the surface and free-space samples that one with it
+    draws: the seen samples come from their own generator."""
+    from smplicit_fit.fitting.target import GarmentSamples
     from smplicit_fit.garment_classes import LABELS
 
     rng = np.random.default_rng(1)
-    points = np.column_stack([rng.uniform(-0.2, 0.2, 3000), rng.uniform(0.0, 0.5, 3000), rng.uniform(-1e-3, 1e-3, 3000)])
+    points = np.column_stack([rng.uniform(-0.2, 0.2, 3000), rng.uniform(0.0, 0.5, 3000),
+                              rng.uniform(-1e-3, 1e-3, 3000)])
     labels = np.where(np.abs(points[:, 0]) > 0.05, LABELS["upper"], LABELS["skin"]).astype(np.uint8)
     target = _labelled_target(points, labels)
     first, second = np.random.default_rng(5), np.random.default_rng(5)
     plain = GarmentSamples(target, "upper", first, 1.0)
     with_seen = GarmentSamples(target, "upper", second, 1.0, seen_rng=np.random.default_rng(6))
     assert np.array_equal(plain.surface, with_seen.surface) and np.array_equal(plain.free, with_seen.free)
-    assert np.array_equal(first.integers(0, 1 << 30, 8), second.integers(0, 1 << 30, 8))  # the stage's draws go on alike
+    # The stage's draws go on alike.
+    assert np.array_equal(first.integers(0, 1 << 30, 8), second.integers(0, 1 << 30, 8))
     assert len(plain.seen) == 0 and len(with_seen.seen) == len(with_seen.free)

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 import trimesh
 
-from cli.main import main
 from smplicit_fit.body import load_body_model
+from smplicit_fit.cli.main import main
 from smplicit_fit.errors import InputError
 from smplicit_fit.fitting.fit import fit_scan
 from smplicit_fit.garment_classes import CLASSES
@@ -39,7 +39,8 @@ def own_body(tmp_path_factory):
     folder = tmp_path_factory.mktemp("own_body")
     np.savez(folder / "model.npz", **synthetic_smpl_arrays(vertices_per_joint=42))
     spec = f"smpl:{folder / 'model.npz'}"
-    dataset.generate_garments(str(folder / "data"), 2, ["shoes"], seed=3, jobs=1, garments_per_body=2, n_points=2000, body_spec=spec)
+    dataset.generate_garments(str(folder / "data"), 2, ["shoes"], seed=3, jobs=1, garments_per_body=2, n_points=2000,
+                              body_spec=spec)
     (folder / "tiny.toml").write_text(TINY_TRAINING)
     return folder, spec
 
@@ -47,7 +48,8 @@ def own_body(tmp_path_factory):
 def test_a_model_trained_for_another_body_is_the_one_a_fit_on_it_takes(own_body, anny_body, tmp_path, capsys):
     folder, spec = own_body
     data, recipe = str(folder / "data"), str(folder / "tiny.toml")
-    assert main(["train", "shoes", "--body", spec, "--data", data, "--config", recipe, "--out", str(tmp_path / "run"), "--quiet"]) == 0
+    assert main(["train", "shoes", "--body", spec, "--data", data, "--config", recipe, "--out", str(tmp_path / "run"),
+                 "--quiet"]) == 0
     models = read_garment_models([str(tmp_path / "run")])
     body = load_body_model(spec)
     assert list(models) == ["shoes"] and models["shoes"].body_model == body.name
@@ -60,13 +62,15 @@ def test_a_model_trained_for_another_body_is_the_one_a_fit_on_it_takes(own_body,
 
     # Data made on the other body does not train a model for Anny.
     capsys.readouterr()
-    assert main(["train", "shoes", "--data", data, "--config", recipe, "--out", str(tmp_path / "anny-run"), "--quiet"]) == 1
+    assert main(["train", "shoes", "--data", data, "--config", recipe, "--out", str(tmp_path / "anny-run"),
+                 "--quiet"]) == 1
     assert "made on the 'smpl:" in capsys.readouterr().err
     assert not (tmp_path / "anny-run" / "shoes.pt").exists()
 
     # A fit on the other body with the shipped models stops before fitting, and says what to do.
     scan = tmp_path / "person.ply"
-    trimesh.Trimesh(anny_body.canonical(anny_body.default_shape())[0].numpy(), anny_body.faces, process=False).export(scan)
+    trimesh.Trimesh(anny_body.canonical(anny_body.default_shape())[0].numpy(), anny_body.faces,
+                    process=False).export(scan)
     assert main([str(scan), "--out", str(tmp_path / "fit"), "--body", spec, "--quiet"]) == 1
     error = capsys.readouterr().err.strip()
     assert len(error.splitlines()) == 1 and "--models" in error and "train" in error

@@ -6,11 +6,11 @@ import pytest
 import torch
 
 from smplicit_fit.fitting import parallel
-from smplicit_fit.fitting.fit import FitContext
+from smplicit_fit.fitting.fit_run import FitRun
 from smplicit_fit.fitting.global_init import global_fit
 from smplicit_fit.fitting.losses import BodyTerms
-from smplicit_fit.fitting.recipe import Recipe, Stage
-from smplicit_fit.fitting.stages import run_body_hypotheses
+from smplicit_fit.fitting.recipe import BodyStage, Recipe
+from smplicit_fit.fitting.stages import body as body_stage
 from smplicit_fit.fitting.state import FitState
 from smplicit_fit.fitting.target import ScanTarget
 from smplicit_fit.scans import read_scan
@@ -20,8 +20,13 @@ needs_fork = pytest.mark.skipif(not parallel.can_fork(), reason="forking needs L
 
 
 @pytest.fixture(scope="module")
-def target():
-    return ScanTarget.from_scan(read_scan(EXAMPLE), 6000, 0)
+def scan():
+    return read_scan(EXAMPLE)
+
+
+@pytest.fixture(scope="module")
+def target(scan):
+    return ScanTarget.from_scan(scan, 6000, 0)
 
 
 def _where(here):
@@ -63,10 +68,10 @@ def _in_both_modes(monkeypatch, run):
 
 
 @needs_fork
-def test_body_hypotheses_forked_equal_in_turn(anny_body, target, monkeypatch):
+def test_body_hypotheses_forked_equal_in_turn(anny_body, scan, target, monkeypatch):
     """Both hypotheses fitted in two processes give the state that fitting them one after the other gives,
     to the last bit, and the report names the kept one."""
-    stage = Stage(name="body-all", kind="body", free=["orientation", "translation", "shape", "pose"], iterations=6,
+    stage = BodyStage(name="body-all", free=["orientation", "translation", "shape", "pose"], iterations=6,
                   points=500, hypotheses=2, weights={"skin": 1.0, "inside": 2.0, "coverage": 0.3, "shape_prior": 1.0})
 
     def run():
@@ -74,8 +79,9 @@ def test_body_hypotheses_forked_equal_in_turn(anny_body, target, monkeypatch):
         with torch.no_grad():
             centre = np.median(target.points, axis=0) - np.median(state.body_output().vertices[0].numpy(), axis=0)
             state.translation.copy_(torch.as_tensor(centre, dtype=state.translation.dtype)[None])
-        context = FitContext(Recipe(), 0, BodyTerms(anny_body, target, shape_mean=anny_body.default_shape()[0]))
-        report = run_body_hypotheses(stage, state, target, context)
+        terms = BodyTerms(anny_body, target, shape_mean=anny_body.default_shape()[0])
+        fit = FitRun(anny_body, Recipe(), 0, scan, target, state, terms, {})
+        report = body_stage.run(fit, stage).reports[-1]
         return report, [t.clone() for t in (state.shape_raw, state.orientation, state.body_pose, state.translation)]
 
     (forked, forked_state), (in_turn, in_turn_state) = _in_both_modes(monkeypatch, run)
@@ -87,7 +93,9 @@ def test_body_hypotheses_forked_equal_in_turn(anny_body, target, monkeypatch):
 
 @needs_fork
 def test_placement_forked_equals_in_turn(anny_body, target, monkeypatch):
-    forked, in_turn = _in_both_modes(monkeypatch, lambda: global_fit(anny_body, target.points, starts=6, evaluations=15))
+    forked, in_turn = _in_both_modes(monkeypatch,
+                                     lambda: global_fit(anny_body, target.points, starts=6, evaluations=15))
     assert np.array_equal(forked.orientation, in_turn.orientation)
     assert np.array_equal(forked.translation, in_turn.translation) and np.array_equal(forked.shape, in_turn.shape)
+    assert np.array_equal(forked.pose, in_turn.pose) and forked.flipped == in_turn.flipped
     assert forked.evaluations == in_turn.evaluations > 3 * 15

@@ -8,8 +8,8 @@ import torch
 from scipy.spatial.transform import Rotation
 
 from smplicit_fit.body import JOINT_INDEX
-from smplicit_fit.fitting.fit import without_support
 from smplicit_fit.fitting.global_init import global_fit, held_out_arms
+from smplicit_fit.fitting.inputs import without_support
 from smplicit_fit.fitting.support import support_top
 from smplicit_fit.fitting.target import ScanTarget
 from smplicit_fit.scans import read_scan
@@ -69,7 +69,8 @@ def test_pedestal_points_are_left_out_and_reported(example):
 def test_placement_faces_the_way_the_toes_point(anny_body, example, yaw, upside_down):
     """Front and back give nearly the same silhouette; the placement must still face the way the scan does,
     also when the file has the person upside down."""
-    turn = Rotation.from_rotvec([0.0, yaw, 0.0]) * (Rotation.from_rotvec([np.pi, 0.0, 0.0]) if upside_down else Rotation.identity())
+    turn = Rotation.from_rotvec([0.0, yaw, 0.0]) * (
+        Rotation.from_rotvec([np.pi, 0.0, 0.0]) if upside_down else Rotation.identity())
     points = turn.apply(example.points)
     fit = global_fit(anny_body, points, starts=12, evaluations=40)
     facing = Rotation.from_rotvec(fit.orientation).apply([0.0, 0.0, 1.0])
@@ -101,7 +102,8 @@ def test_an_arm_held_out_to_the_side_is_raised_to_the_scans_hand(anny_body):
 
 
 def _stick_arms(elevation_of):
-    """Arm vertices of a stick figure: from shoulders 0.2 m out at height 0.5 m, 0.6 m long, at each side's elevation."""
+    """Arm vertices of a stick figure: from shoulders 0.2 m out at height 0.5 m, 0.6 m long, at each side's
+    elevation."""
     along = np.linspace(0.0, 0.6, 30)
     arms = {}
     for side, sign in (("left", 1.0), ("right", -1.0)):
@@ -128,7 +130,8 @@ def test_held_out_arms_follow_the_scans_farthest_points_only_where_a_hand_can_be
         return _stick_arms(lambda side: -0.85 if elevation is None else elevation)
 
     before = pose.clone()
-    changed = held_out_arms(pose, arm_vertices, scan, sides, np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0]), np.zeros(3))
+    changed = held_out_arms(pose, arm_vertices, scan, sides, np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0]),
+                            np.zeros(3))
     assert changed == expected
     right = JOINT_INDEX["right_shoulder"]
     unchanged = [j for j in range(22) if j != right or not expected]

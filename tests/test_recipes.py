@@ -7,7 +7,17 @@ import pytest
 import trimesh
 
 from smplicit_fit.errors import InputError
-from smplicit_fit.fitting.recipe import load_recipe
+from smplicit_fit.fitting.recipe import (
+    ChooseStage,
+    ExtractStage,
+    GarmentStage,
+    HairStage,
+    LayeringStage,
+    Recipe,
+    SegmentStage,
+    load_recipe,
+    validate,
+)
 from smplicit_fit.resources import recipe_path
 
 
@@ -15,7 +25,8 @@ from smplicit_fit.resources import recipe_path
 def test_shipped_recipes_load(name):
     recipe = load_recipe(name)
     kinds = [s.kind for s in recipe.stages]
-    assert kinds[0] == "global" and "body" in kinds and "garments" in kinds
+    assert kinds[0] == "placement" and "body" in kinds and "garments" in kinds
+    assert kinds.index("choose") < kinds.index("garments") < kinds.index("extract") < kinds.index("layering")
 
 
 def test_fast_recipe_does_about_half_the_work():
@@ -43,6 +54,11 @@ def _edited(tmp_path, old, new):
         ('free = ["orientation", "translation", "shape"]', 'free = ["orientation", "height"]', "height"),
         ("skin = 1.0, inside = 2.0", "skn = 1.0, inside = 2.0", "skn"),
         ('schedule = "cosine"', 'schedule = "sometimes"', "schedule"),
+        # A field that the stage's kind does not have is as wrong as an unknown one.
+        ('kind = "garments"\nfree = ["z"]', 'kind = "garments"\nhypotheses = 2\nfree = ["z"]', "stages[9].hypotheses"),
+        ('kind = "extract"\nresolution = 192', 'kind = "extract"\nresolution = 192\niterations = 3', "iterations"),
+        # Stages that need an earlier one.
+        ('kind = "choose"\nmin_points = 200', 'kind = "hair"', "needs a choose stage"),
     ],
 )
 def test_recipe_errors_name_the_key(tmp_path, old, new, named):
@@ -50,6 +66,14 @@ def test_recipe_errors_name_the_key(tmp_path, old, new, named):
         load_recipe(_edited(tmp_path, old, new))
     message = str(info.value)
     assert named in message and "\n" not in message
+
+
+def test_stages_that_need_an_earlier_one_are_refused_without_it():
+    validate(Recipe(stages=[SegmentStage("s"), HairStage("h"), ChooseStage("c"), ExtractStage("e")]), "ok")
+    for stages, missing in (([HairStage("h")], "segment"), ([SegmentStage("s"), GarmentStage("g")], "choose"),
+                            ([ChooseStage("c"), LayeringStage("l")], "extract")):
+        with pytest.raises(InputError, match=f"needs a {missing} stage"):
+            validate(Recipe(stages=stages), "r")
 
 
 def test_recipe_that_is_not_toml(tmp_path):
@@ -60,7 +84,8 @@ def test_recipe_that_is_not_toml(tmp_path):
 
 
 def _run_cli(*args):
-    return subprocess.run([sys.executable, "-m", "cli.main", *args], capture_output=True, text=True, timeout=300)
+    return subprocess.run([sys.executable, "-m", "smplicit_fit.cli.main", *args], capture_output=True, text=True,
+                          timeout=300)
 
 
 def _write_bad_inputs(folder):
@@ -79,6 +104,7 @@ def _write_bad_inputs(folder):
     return ["empty.ply", "garbage.ply", "small.ply", "few.ply", "nan.ply", "notes.txt", "missing.ply"]
 
 
+@pytest.mark.slow  # a command-line run for each bad input (test_scans checks them in process)
 def test_bad_scans_fail_with_one_line_and_write_nothing(tmp_path):
     names = _write_bad_inputs(tmp_path / "in")
     for name in names:
@@ -109,20 +135,21 @@ def test_unbuilt_commands_say_so():
 
 def test_help_lists_every_command():
     result = _run_cli("--help")
-    for command in ("fit", "photos", "bench", "sample", "edit", "repose", "train", "wardrobe", "body"):
-        assert command in result.stdout
+    listed = {line.split()[0] for line in result.stdout.splitlines() if line.startswith("    ") and line.split()}
+    assert {"fit", "photos", "bench", "sample", "edit", "repose", "train", "wardrobe", "body"} <= listed
 
 
 def test_only_the_command_run_is_imported():
     """Listing the commands loads none of their stacks (torch and open3d took 6-10 s before any command ran);
     a command's own arguments are still there."""
-    script = ("import sys; from cli.main import main\n"
+    script = ("import sys; from smplicit_fit.cli.main import main\n"
               "try:\n    main(sys.argv[1:])\nexcept SystemExit:\n    pass\n"
-              "print(sorted(m for m in ('torch', 'open3d', 'cli.fit_cmd', 'cli.sample_cmd') if m in sys.modules))")
+              "print(sorted(m for m in ('torch', 'open3d', 'smplicit_fit.cli.fit_cmd', 'smplicit_fit.cli.sample_cmd')\n"
+              "             if m in sys.modules))")
     listing = subprocess.run([sys.executable, "-c", script, "--help"], capture_output=True, text=True, timeout=300)
     assert listing.returncode == 0 and listing.stdout.strip().endswith("[]")
     sample = subprocess.run([sys.executable, "-c", script, "sample", "--help"], capture_output=True, text=True,
                             timeout=300)
     assert "--prototype" in sample.stdout
     loaded = sample.stdout.strip().splitlines()[-1]
-    assert "cli.sample_cmd" in loaded and "cli.fit_cmd" not in loaded
+    assert "smplicit_fit.cli.sample_cmd" in loaded and "smplicit_fit.cli.fit_cmd" not in loaded

@@ -3,8 +3,8 @@ import numpy as np
 import pytest
 import trimesh
 
-from smplicit_fit.body.frames import up_axis_rotation
 from smplicit_fit.errors import InputError
+from smplicit_fit.geometry.transforms import up_axis_rotation
 from smplicit_fit.scans import (
     LABEL_NAMES,
     Scan,
@@ -108,7 +108,8 @@ def test_ascii_point_cloud_with_int_label_and_normals(tmp_path):
     normals = rng.normal(size=(n, 3))
     normals /= np.linalg.norm(normals, axis=1, keepdims=True)
     labels = rng.choice([0, 1, 2, 255], n)
-    rows = [f"{p[0]:.6f} {p[1]:.6f} {p[2]:.6f} {q[0]:.6f} {q[1]:.6f} {q[2]:.6f} {l}" for p, q, l in zip(points, normals, labels)]
+    rows = [f"{p[0]:.6f} {p[1]:.6f} {p[2]:.6f} {q[0]:.6f} {q[1]:.6f} {q[2]:.6f} {lab}"
+            for p, q, lab in zip(points, normals, labels)]
     header = [
         "ply", "format ascii 1.0", f"element vertex {n}",
         *[f"property float {k}" for k in ("x", "y", "z", "nx", "ny", "nz")],
@@ -337,7 +338,8 @@ def _bad_inputs(tmp_path, person):
     truncated.write_bytes(write_scan_ply(tmp_path / "whole.ply", person.vertices, person.faces).read_bytes()[:5000])
     cases.append(("truncated file", truncated, {}))
     no_vertices = tmp_path / "no_vertices.ply"
-    no_vertices.write_text("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\nproperty float z\nend_header\n")
+    no_vertices.write_text("ply\nformat ascii 1.0\nelement vertex 0\n"
+                           "property float x\nproperty float y\nproperty float z\nend_header\n")
     cases.append(("no vertices", no_vertices, {}))
     with_nan = person.vertices.copy()
     with_nan[[3, 7], 1] = np.nan
@@ -351,7 +353,8 @@ def _bad_inputs(tmp_path, person):
     seven[5] = 7
     np.save(tmp_path / "seven.npy", seven)
     cases.append(("label 7 in a labels file", scan_path, {"labels": tmp_path / "seven.npy"}))
-    cases.append(("label 7 in the PLY", write_scan_ply(tmp_path / "l7.ply", person.vertices, person.faces, labels=seven), {}))
+    cases.append(("label 7 in the PLY",
+                  write_scan_ply(tmp_path / "l7.ply", person.vertices, person.faces, labels=seven), {}))
     two_columns = tmp_path / "two.txt"
     np.savetxt(two_columns, np.zeros((n, 2)), fmt="%d")
     cases.append(("labels file with two columns", scan_path, {"labels": two_columns}))
@@ -362,7 +365,8 @@ def _bad_inputs(tmp_path, person):
     cases.append(("missing scan", tmp_path / "missing.ply", {}))
     cases.append(("unsupported extension", tmp_path / "scan.xyz", {}))
     (tmp_path / "scan.xyz").write_text("0 0 0\n")
-    cases.append(("too small in metres", write_scan_ply(tmp_path / "small.ply", person.vertices * 0.1, person.faces), {}))
+    cases.append(("too small in metres",
+                  write_scan_ply(tmp_path / "small.ply", person.vertices * 0.1, person.faces), {}))
     cases.append(("too tall in metres", write_scan_ply(tmp_path / "tall.ply", person.vertices * 3, person.faces), {}))
     cases.append(("unknown up", scan_path, {"up": "up"}))
     cases.append(("unknown units", scan_path, {"units": "inch"}))

@@ -6,13 +6,22 @@ import trimesh
 from scipy.spatial import cKDTree
 
 from smplicit_fit.body import PART_INDEX
-from smplicit_fit.fitting.fit import _drop_unseen
-from smplicit_fit.fitting.segment import (SHOE_MIN_OFFSET, SKIN_OFFSET, bare_feet, bare_forearms, body_offsets,
-                                         clothed_share, fill_enclosed_skin, long_hair_by_models, lower_garment_by_models)
-from smplicit_fit.garments.generate import GarmentMesh
+from smplicit_fit.fitting.segment import (
+    SHOE_MIN_OFFSET,
+    SKIN_OFFSET,
+    bare_feet,
+    bare_forearms,
+    body_offsets,
+    clothed_share,
+    fill_enclosed_skin,
+    long_hair_by_models,
+    lower_garment_by_models,
+)
+from smplicit_fit.fitting.stages.extract import drop_unseen
 from smplicit_fit.fitting.state import FitState
 from smplicit_fit.fitting.target import ScanTarget
 from smplicit_fit.garment_classes import LABELS
+from smplicit_fit.garments.generate import GarmentMesh
 from smplicit_fit.wardrobe import scans
 
 OPTIONS = dict(views=16, ray_spacing=0.008, poisson_depth=7, target_vertices=12000, shoes_probability=0.0,
@@ -26,6 +35,7 @@ def _scan(anny_body, seed, skirt, **options):
     return made, ScanTarget(made.vertices, np.asarray(normals), made.labels, cKDTree(made.vertices))
 
 
+@pytest.mark.slow  # makes a scan and runs the garment models over it
 @pytest.mark.parametrize("seed,skirt", [(5, True), (6, False)])
 def test_the_lower_garment_is_the_class_whose_model_explains_it(anny_body, seed, skirt):
     made, target = _scan(anny_body, seed, skirt)
@@ -42,6 +52,7 @@ def test_the_lower_garment_is_the_class_whose_model_explains_it(anny_body, seed,
     assert np.all(decided[target.labels == LABELS["upper"]] == LABELS["upper"])
 
 
+@pytest.mark.slow  # makes a scan and runs the garment models over it
 def test_long_hair_over_the_back_taken_for_the_top_is_given_back_to_the_hair(anny_body):
     made, target = _scan(anny_body, 4, False, hair_probability=1.0)  # a jacket, trousers and long hair
     state = FitState.start(anny_body, made.body_shape, made.body_pose)
@@ -53,7 +64,8 @@ def test_long_hair_over_the_back_taken_for_the_top_is_given_back_to_the_hair(ann
     out, count = long_hair_by_models(anny_body, state, target, labels, np.random.default_rng(0))
     assert count == np.sum(out != labels)
     assert np.mean(out[over] == LABELS["hair"]) > 0.7
-    assert np.sum(out[target.labels == LABELS["upper"]] == LABELS["hair"]) < 0.01 * np.sum(target.labels == LABELS["upper"])
+    assert (np.sum(out[target.labels == LABELS["upper"]] == LABELS["hair"])
+            < 0.01 * np.sum(target.labels == LABELS["upper"]))
     # No hair on the head: nothing to hang down the back.
     bald = np.where(labels == LABELS["hair"], LABELS["skin"], labels).astype(np.uint8)
     unchanged, none = long_hair_by_models(anny_body, state, target, bald, np.random.default_rng(0))
@@ -122,7 +134,8 @@ def test_skin_under_a_hem_goes_to_the_garment_of_its_body_part():
     points, y, angle = _cylinder()
     parts = np.where(y < 0.5, PART_INDEX["upperleg_l"], PART_INDEX["torso"])
     labels = np.where(y < 0.5, LABELS["pants"], LABELS["upper"]).astype(np.uint8)
-    thigh = (np.abs(y - 0.46) < 0.06) & (np.abs(angle - 1.0) < 0.5)  # tight trousers taken for skin, under the top's hem
+    # Tight trousers taken for skin, under the top's hem.
+    thigh = (np.abs(y - 0.46) < 0.06) & (np.abs(angle - 1.0) < 0.5)
     labels[thigh] = LABELS["skin"]
     out = fill_enclosed_skin(labels, points, parts)
     assert np.all(out[thigh] == LABELS["pants"]) and np.array_equal(out[~thigh], labels[~thigh])
@@ -159,15 +172,16 @@ def test_a_garment_the_scan_shows_under_too_little_of_it_is_not_written():
     assert 0.25 < shown < 0.4 and clothed_share(mesh.vertices, seen) == pytest.approx(shown, abs=0.01)
 
     extracted, notes = {"pants": (mesh, mesh)}, []
-    out = _drop_unseen(extracted, seen, notes, asked=())
+    out = drop_unseen(extracted, seen, notes, asked=())
     assert extracted == {} and np.all(out.labels == LABELS["skin"])
     assert len(notes) == 1 and "pants: not written" in notes[0] and f"{shown:.0%}" in notes[0]
 
     # Named by the user: kept. Shown over 80 % of it: kept, labels unchanged.
     kept = {"pants": (mesh, mesh)}
-    _drop_unseen(kept, seen, [], asked=("pants",))
+    drop_unseen(kept, seen, [], asked=("pants",))
     assert "pants" in kept
     covered = patches.copy()
     covered[(y * 10) % 1.0 < 0.8] = LABELS["pants"]
     kept = {"pants": (mesh, mesh)}
-    assert np.array_equal(_drop_unseen(kept, target.with_labels(covered), [], asked=()).labels, covered) and "pants" in kept
+    assert np.array_equal(drop_unseen(kept, target.with_labels(covered), [], asked=()).labels, covered)
+    assert "pants" in kept

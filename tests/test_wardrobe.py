@@ -8,10 +8,10 @@ import open3d as o3d
 import pytest
 import torch
 
+from smplicit_fit.geometry.distance import MeshDistance
 from smplicit_fit.scans import read_scan
 from smplicit_fit.wardrobe import catalog, dataset, samples, scans, storage
 from smplicit_fit.wardrobe.body_context import BodyContext
-from smplicit_fit.wardrobe.fields import MeshDistance
 from smplicit_fit.wardrobe.garment import EXPECTED_LOOPS, Garment
 from smplicit_fit.wardrobe.scan_folder import read_truth, write_scan_folder
 
@@ -44,7 +44,8 @@ def test_topology_outside_body_no_self_intersection(context, garments, key):
     signed = context.distance(garment.pose).signed(garment.vertices)
     assert np.mean(signed < -0.002) < 0.005  # outside the body, within a small tolerance
     assert np.median(signed) > 0.003
-    mesh = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(garment.vertices), o3d.utility.Vector3iVector(garment.faces))
+    mesh = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(garment.vertices),
+                                     o3d.utility.Vector3iVector(garment.faces))
     assert not mesh.is_self_intersecting()
 
 
@@ -55,12 +56,15 @@ def test_every_class_and_topology_is_covered():
 
 
 def test_parameters_change_the_garment(context):
-    short = catalog.build_from_params(context, "pants", "shorts", dict(length=0.1, waist=0.5, loose=0.2, flare=0.0, wrinkle=0.0, wrinkle_seed=1))
-    long = catalog.build_from_params(context, "pants", "trousers", dict(length=1.0, waist=0.5, loose=0.2, flare=0.0, wrinkle=0.0, wrinkle_seed=1))
+    short = catalog.build_from_params(context, "pants", "shorts",
+                                      dict(length=0.1, waist=0.5, loose=0.2, flare=0.0, wrinkle=0.0, wrinkle_seed=1))
+    long = catalog.build_from_params(context, "pants", "trousers",
+                                     dict(length=1.0, waist=0.5, loose=0.2, flare=0.0, wrinkle=0.0, wrinkle_seed=1))
     assert long.vertices[:, 1].min() < short.vertices[:, 1].min() - 0.4
     tight = catalog.build_from_params(
         context, "upper", "tshirt",
-        dict(sleeve=0.3, hem=0.5, neck_depth=0.2, neck_width=0.2, loose=0.0, armhole=0, hood=0, open_front=0, wrinkle=0, wrinkle_seed=1),
+        dict(sleeve=0.3, hem=0.5, neck_depth=0.2, neck_width=0.2, loose=0.0, armhole=0, hood=0, open_front=0, wrinkle=0,
+             wrinkle_seed=1),
     )
     loose = catalog.build_from_params(context, "upper", "tshirt", dict(tight.params, loose=1.0))
     d_tight = np.median(context.distance("t_pose").signed(tight.vertices))
@@ -112,7 +116,7 @@ def test_distance_samples_match_brute_force():
 def test_boundary_samples_gather_at_the_open_edge():
     import trimesh
 
-    from smplicit_fit.wardrobe.mesh_ops import boundary_loops
+    from smplicit_fit.geometry.mesh_ops import boundary_loops
 
     sphere = trimesh.creation.icosphere(subdivisions=3, radius=0.1)
     keep = sphere.faces[sphere.vertices[sphere.faces].mean(1)[:, 1] < 0.03]  # a cap open at y = 0.03
@@ -132,7 +136,7 @@ def test_boundary_samples_gather_at_the_open_edge():
 def test_boundary_edges_and_euler_characteristic_agree_with_trimesh():
     import trimesh
 
-    from smplicit_fit.wardrobe.mesh_ops import boundary_edges, boundary_loops, euler_characteristic
+    from smplicit_fit.geometry.mesh_ops import boundary_edges, boundary_loops, euler_characteristic
 
     sphere = trimesh.creation.icosphere(subdivisions=3, radius=0.1)
     centres = sphere.vertices[sphere.faces].mean(1)
@@ -148,6 +152,7 @@ def test_boundary_edges_and_euler_characteristic_agree_with_trimesh():
     assert euler_characteristic(sphere.vertices, sphere.faces) == 2
 
 
+@pytest.mark.slow
 def test_generation_is_deterministic(tmp_path):
     runs = []
     for k, jobs in enumerate((1, 2)):
@@ -204,7 +209,8 @@ def test_occlusion_map_follows_coverage(context, garments):
 
 @pytest.fixture(scope="module")
 def small_scan(anny_body):
-    options = scans.ScanOptions(views=16, ray_spacing=0.008, poisson_depth=7, target_vertices=15000, holes=1, noise=0.001)
+    options = scans.ScanOptions(views=16, ray_spacing=0.008, poisson_depth=7, target_vertices=15000, holes=1,
+                                noise=0.001)
     return scans.make_scan(anny_body, np.random.default_rng(3), options)
 
 
@@ -231,9 +237,11 @@ def test_scan_folder_round_trip(anny_body, small_scan, tmp_path):
     assert outfit["garments"][0]["class"] == "upper"
 
 
+@pytest.mark.slow  # a command-line run for each request
 def test_cli_rejects_bad_requests(tmp_path):
     for args in (["--out", str(tmp_path / "a")], ["--n", "3", "--classes", "socks", "--out", str(tmp_path / "b")]):
-        result = subprocess.run([sys.executable, "-m", "cli.main", "wardrobe", *args], capture_output=True, text=True)
+        result = subprocess.run([sys.executable, "-m", "smplicit_fit.cli.main", "wardrobe", *args],
+                                capture_output=True, text=True)
         assert result.returncode != 0
         lines = result.stderr.strip().splitlines()
         assert len(lines) == 1 and "Traceback" not in result.stderr

@@ -9,8 +9,9 @@ import numpy as np
 import torch
 from scipy.spatial import cKDTree
 
-from ..fitting.losses import geman_mcclure, vertex_normals
-from ..wardrobe.mesh_ops import unique_edges
+from ..fitting.losses import geman_mcclure
+from ..geometry.mesh_ops import unique_edges
+from ..geometry.normals import vertex_normals
 
 
 def fit_offsets(body_vertices: np.ndarray, faces: np.ndarray, scan_points: np.ndarray, iterations: int = 150,

@@ -7,6 +7,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from ..garment_classes import CLASSES, LABELS
+from ..geometry.transforms import apply_transform
 from . import metrics
 from .baselines import fit_offsets
 
@@ -53,20 +54,22 @@ def evaluate_scan(scan, truth_body_vertices, truth_classes, fit, recipes=("scan"
         seconds = time.perf_counter() - started
         outfits[method] = outfit
         to_canonical = np.linalg.inv(outfit.to_scan)
-        meshes = {g.cls: (g.vertices @ to_canonical[:3, :3].T + to_canonical[:3, 3], g.faces) for g in outfit.garments}
-        body = outfit.body_vertices @ to_canonical[:3, :3].T + to_canonical[:3, 3]
+        meshes = {g.cls: (apply_transform(to_canonical, g.vertices), g.faces) for g in outfit.garments}
+        body = apply_transform(to_canonical, outfit.body_vertices)
         results[method] = {
             "seconds": seconds,
             "classes": score_surface_per_class(None, None, scan.points, labels, classes, meshes),
-            "body_error_mm": metrics.vertex_error_mm(body, truth_body_vertices) if truth_body_vertices is not None else None,
+            "body_error_mm": (
+                metrics.vertex_error_mm(body, truth_body_vertices) if truth_body_vertices is not None else None
+            ),
             "fitted": sorted(meshes),
             "missed": sorted(set(truth_classes) - set(meshes)),
             "hallucinated": sorted(set(meshes) - set(truth_classes)),
         }
     default = outfits["smplicit-fit"]
     to_canonical = np.linalg.inv(default.to_scan)
-    body = default.body_vertices @ to_canonical[:3, :3].T + to_canonical[:3, 3]
-    body_seconds = sum(s["seconds"] for s in default.info["stages"] if s["kind"] in ("global", "body"))
+    body = apply_transform(to_canonical, default.body_vertices)
+    body_seconds = sum(s["seconds"] for s in default.info["stages"] if s["kind"] in ("placement", "body"))
     results["body only"] = {
         "seconds": body_seconds,
         "classes": score_surface_per_class(body, default.body_faces, scan.points, labels, classes),

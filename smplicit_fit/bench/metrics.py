@@ -3,7 +3,7 @@ body-under-clothing vertex error. All inputs in one frame, metres in, millimetre
 import numpy as np
 from scipy.spatial import cKDTree
 
-from ..wardrobe.fields import MeshDistance
+from ..geometry.distance import MeshDistance
 
 
 def points_to_surface(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
@@ -13,7 +13,9 @@ def points_to_surface(points: np.ndarray, vertices: np.ndarray, faces: np.ndarra
     return MeshDistance(vertices, faces).unsigned(points).astype(np.float64)
 
 
-def surface_to_points(vertices: np.ndarray, faces: np.ndarray, points: np.ndarray, samples: int = 20000, seed: int = 0) -> np.ndarray:
+def surface_to_points(
+    vertices: np.ndarray, faces: np.ndarray, points: np.ndarray, samples: int = 20000, seed: int = 0
+) -> np.ndarray:
     """Distance (samples,) in metres from area-uniform points of the surface to the nearest of `points`."""
     import trimesh
 

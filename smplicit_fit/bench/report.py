@@ -63,7 +63,9 @@ def _fmt(value, digits=2):
 
 def write_report(folder: str, scans: list, machine: dict, settings: dict) -> dict:
     summary = table(scans)
-    report = {"settings": settings, "machine": machine, "summary": summary, "scans": scans, "paper_table2": PAPER_TABLE2}
+    report = {
+        "settings": settings, "machine": machine, "summary": summary, "scans": scans, "paper_table2": PAPER_TABLE2
+    }
     with open(os.path.join(folder, "report.json"), "w") as handle:
         json.dump(report, handle, indent=1)
     lines = [
@@ -80,7 +82,9 @@ def write_report(folder: str, scans: list, machine: dict, settings: dict) -> dic
         row = summary[method]["table2"]
         lines.append(f"| {method} | " + " | ".join(_fmt(row[c]) for c in COLUMNS) + " |")
     for name, row in PAPER_TABLE2.items():
-        lines.append(f"| *{name} (paper, real SIZER scans; not this data)* | " + " | ".join(_fmt(row[c]) for c in COLUMNS) + " |")
+        lines.append(
+            f"| *{name} (paper, real SIZER scans; not this data)* | " + " | ".join(_fmt(row[c]) for c in COLUMNS) + " |"
+        )
     lines += [
         "",
         "The paper's rows are quoted as reported on real SIZER scans with their own segmentations; they are not",
@@ -88,7 +92,8 @@ def write_report(folder: str, scans: list, machine: dict, settings: dict) -> dic
         "",
         "## The other direction (fitted surface -> scan points, mm), other garments, body, time",
         "",
-        "| method | short lower | short upper | long lower | long upper | skirt | shoes | hair | body error (mm) | time/scan (s, median) | missed | hallucinated |",
+        "| method | short lower | short upper | long lower | long upper | skirt | shoes | hair | body error (mm) "
+        "| time/scan (s, median) | missed | hallucinated |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for method in METHODS:

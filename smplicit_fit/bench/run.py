@@ -13,9 +13,10 @@ import torch
 from .. import __version__, render
 from ..body import load_body_model
 from ..garment_classes import LABELS
+from ..geometry.transforms import apply_transform
 from ..wardrobe import scans as wardrobe_scans
-from ..wardrobe.scan_folder import read_truth, write_scan_folder
 from ..wardrobe.dataset import parallel_map
+from ..wardrobe.scan_folder import read_truth, write_scan_folder
 from .evaluate import evaluate_scan
 from .machine import describe_machine
 from .metrics import points_to_surface
@@ -63,7 +64,8 @@ def _score_one(task):
 
         sizer = read_sizer_scan(folder)
         scan = _scan_from_arrays(sizer.vertices, sizer.faces, sizer.labels, folder)
-        truth_body, truth_classes, sleeves = None, sorted({c for c in ("upper", "pants") if np.any(sizer.labels == LABELS[c])}), "unknown"
+        truth_classes = sorted({c for c in ("upper", "pants") if np.any(sizer.labels == LABELS[c])})
+        truth_body, sleeves = None, "unknown"
     else:
         scan = read_scan(os.path.join(folder, "scan.ply"))
         arrays, _, outfit = read_truth(folder)
@@ -72,7 +74,8 @@ def _score_one(task):
         sleeves = sleeve_type(outfit)
     results, outfits = evaluate_scan(scan, truth_body, truth_classes, _fit, recipes=recipes)
     tile = _tile(scan, outfits["smplicit-fit"])
-    return {"name": os.path.basename(folder), "sleeves": sleeves, "truth_classes": truth_classes, "methods": results}, tile
+    row = {"name": os.path.basename(folder), "sleeves": sleeves, "truth_classes": truth_classes, "methods": results}
+    return row, tile
 
 
 def _scan_from_arrays(vertices, faces, labels, source):
@@ -95,7 +98,7 @@ def _tile(scan, outfit, height=260):
     to_canonical = np.linalg.inv(outfit.to_scan)
 
     def canonical(v):
-        return v @ to_canonical[:3, :3].T + to_canonical[:3, 3]
+        return apply_transform(to_canonical, v)
 
     colours = render.label_colors(scan.labels)
     scan_view = [render.Drawable(scan.points, scan.faces, vertex_colors=colours)]
@@ -114,7 +117,9 @@ def machine_info(jobs: int) -> dict:
     return {**describe_machine(), "smplicit_fit": __version__, "jobs": jobs}
 
 
-def run_bench(out_dir: str, folders: list, kind: str, jobs: int, on_progress=None, settings=None, recipes=("scan", "scan-fast")):
+def run_bench(
+    out_dir: str, folders: list, kind: str, jobs: int, on_progress=None, settings=None, recipes=("scan", "scan-fast")
+):
     """Score every scan folder and write report.md, report.json, table2.png and contact_sheet.png."""
     from .report import write_report
 
@@ -128,8 +133,8 @@ def run_bench(out_dir: str, folders: list, kind: str, jobs: int, on_progress=Non
     order = np.argsort([r["name"] for r in rows])
     rows = [rows[i] for i in order]
     tiles = sorted(tiles)
-    render.save_png(os.path.join(out_dir, "contact_sheet.png"),
-                    render.contact_sheet([t for _, t in tiles], 2, [f"{n}: scan | fit | error (0-20 mm)" for n, _ in tiles]))
+    titles = [f"{n}: scan | fit | error (0-20 mm)" for n, _ in tiles]
+    render.save_png(os.path.join(out_dir, "contact_sheet.png"), render.contact_sheet([t for _, t in tiles], 2, titles))
     settings = dict(settings or {}, recipes=list(recipes))
     return write_report(out_dir, rows, machine_info(jobs), settings)
 

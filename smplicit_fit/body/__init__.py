@@ -38,4 +38,6 @@ def load_body_model(spec: str = "anny") -> BodyModel:
         from .smpl_body import SMPLBody
 
         return SMPLBody(path, kind=kind)
-    raise InputError(f"unknown body model {spec!r}: use 'anny', 'smpl:/path/to/model.pkl' or 'smplx:/path/to/model.npz'")
+    raise InputError(
+        f"unknown body model {spec!r}: use 'anny', 'smpl:/path/to/model.pkl' or 'smplx:/path/to/model.npz'"
+    )

@@ -12,7 +12,7 @@ import roma
 import torch
 
 from ..errors import InputError
-from . import frames
+from ..geometry.transforms import rotation_between_torch
 from .base import BodyModel, BodyOutput, UVLayout
 from .joints import FITTING_JOINTS
 from .parts import parts_from_weights
@@ -49,6 +49,9 @@ for _side, _s in (("left", "L"), ("right", "R")):
 
 # Arm bones straightened along +-x for the T-pose: (bone, bone whose head ends its direction).
 T_POSE_CHAIN = [("upperarm01", "lowerarm01"), ("lowerarm01", "wrist"), ("wrist", "finger3-1")]
+
+# Anny (x, y, z) -> canonical (x, z, -y): a rotation of -90 degrees about x.
+ANNY_TO_CANONICAL = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
 
 
 def _bone_part(label: str) -> str:
@@ -114,6 +117,7 @@ class AnnyBody(BodyModel):
     """Anny with phenotype shape (B, 6) in [0, 1] and the 22 fitting joints as pose."""
 
     name = "anny"
+    bounded_shape = True  # phenotypes in [0, 1]
 
     def __init__(self, dtype: torch.dtype = torch.float32):
         super().__init__()
@@ -159,7 +163,7 @@ class AnnyBody(BodyModel):
         self.register_buffer("t_slot", t_slot)
         self.register_buffer("t_own_slot", own_slot)
 
-        self.register_buffer("to_canonical", torch.tensor(frames.ANNY_TO_CANONICAL, dtype=dtype))
+        self.register_buffer("to_canonical", torch.tensor(ANNY_TO_CANONICAL, dtype=dtype))
         weights = self.model.dense_vertex_bone_weights.to(dtype)
         self.register_buffer("weights", weights)
         self.faces = self.model.faces.cpu().numpy().astype(np.int64)
@@ -220,7 +224,7 @@ class AnnyBody(BodyModel):
             parent_world = world[-1] if k % 3 else eye
             direction = (parent_world @ (heads[:, end] - heads[:, start])[..., None])[..., 0]
             target = torch.tensor([sign, 0.0, 0.0], dtype=heads.dtype).expand_as(direction)
-            own_world = frames.rotation_between_torch(direction, target) @ parent_world
+            own_world = rotation_between_torch(direction, target) @ parent_world
             world.append(own_world)
             local.append(parent_world.transpose(-1, -2) @ own_world)
         world = torch.stack(world, 1)

@@ -38,6 +38,7 @@ class BodyModel(torch.nn.Module):
 
     name: str
     shape_names: tuple
+    bounded_shape = False  # True where every shape parameter lies in [0, 1] (Anny's phenotypes)
     joint_names = FITTING_JOINTS
     faces: np.ndarray
     uv: UVLayout
@@ -49,6 +50,9 @@ class BodyModel(torch.nn.Module):
 
     # --- to implement -------------------------------------------------------------------------------------
     def forward(self, shape: torch.Tensor, pose: torch.Tensor, transl: torch.Tensor | None = None) -> BodyOutput:
+        """The posed body, canonical frame, metres: shape (B, S) and pose (B, J, 3) axis-angles relative to the
+        T-pose in FITTING_JOINTS order (a batch of 1 broadcasts against the other), transl (B, 3) added last.
+        Differentiable in all three."""
         raise NotImplementedError
 
     def default_shape(self, batch: int = 1) -> torch.Tensor:

@@ -1,4 +1,5 @@
-"""Per-vertex coverage rendered into the body's UV layout: the input of the garment model's cut encoder (paper Sec. 3.2)."""
+"""Per-vertex coverage rendered into the body's UV layout: the input of the garment model's cut encoder
+(paper Sec. 3.2)."""
 import functools
 
 import numpy as np

@@ -117,7 +117,9 @@ class SMPLBody(BodyModel):
         else:
             joint_names = list(FITTING_JOINTS) + list(SMPL_EXTRA_JOINTS)
         if len(joint_names) != self.num_model_joints:
-            raise InputError(f"{path}: expected {len(joint_names)} joints for {kind.upper()}, found {self.num_model_joints}")
+            raise InputError(
+                f"{path}: expected {len(joint_names)} joints for {kind.upper()}, found {self.num_model_joints}"
+            )
         weights = self.lbs_weights.cpu().numpy()
         self.part_labels = parts_from_weights(weights, [_joint_part(n) for n in joint_names])
         if "vt" in data and "ft" in data:

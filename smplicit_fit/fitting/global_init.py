@@ -6,6 +6,7 @@ Front and back, which that cost barely tells apart, are decided by the way the s
 then raised or lowered: first as the trimmed Chamfer prefers, then, where the scan reaches out farther than
 that arm, to where the scan's farthest points on its side lie (`held_out_arms`)."""
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import nlopt
 import numpy as np
@@ -15,6 +16,7 @@ from scipy.spatial.transform import Rotation
 
 from ..body import JOINT_INDEX
 from ..body.parts import ARM_PARTS_L, ARM_PARTS_R, PART_INDEX
+from ..geometry.transforms import HALF_TURN_X
 from .parallel import one_thread, side_by_side
 
 
@@ -29,7 +31,6 @@ class GlobalFit:
     evaluations: int
 
 
-FLIP_MARGIN = 0.8  # a flipped hypothesis wins only when its cost is below this share of the upright one's
 FEET_HEIGHT = 0.12  # metres above the soles: the body's feet, where the scan's toes are looked for
 SOLE_HEIGHT = 0.04  # the scan's soles: its points this close to the floor near the feet
 SOLE_SLACK = 0.04  # metres the placement may lift or sink the soles from the scan's floor (shoe soles, noise)
@@ -97,8 +98,6 @@ def _arm_search(body, rest, best, cost_of, joint_index):
     return pose
 
 
-REACH_MARGIN = 0.08  # metres the scan must reach out beyond the body's arm before that arm is raised to it
-REACH_MISS = 0.15  # metres: farther than this from every hand position tried, the scan's extreme is no hand
 REACH_ELEVATIONS = np.arange(-1.3, 1.41, 0.1)  # shoulder elevations tried (radians, relative to the T-pose)
 # A side's farthest scan points: those within REACH_BAND metres of its REACH_QUANTILE, so that no stray point
 # decides alone.
@@ -106,7 +105,7 @@ REACH_QUANTILE = 0.995
 REACH_BAND = 0.03
 
 
-def held_out_arms(pose, arm_vertices, scan, sides, lateral, up, centre):
+def held_out_arms(pose, arm_vertices, scan, sides, lateral, up, centre, reach_margin=0.08, reach_miss=0.15):
     """Raise or lower each arm that the scan shows held out farther than `pose` holds it; the sides changed.
 
     The trimmed Chamfer cannot see an arm: an arm is about the share of points it trims both ways, so a
@@ -117,7 +116,9 @@ def held_out_arms(pose, arm_vertices, scan, sides, lateral, up, centre):
     vertically) is taken.
     pose (J, 3), changed in place; arm_vertices(elevation) -> {side: (V_side, 3)}, both shoulders at that
     elevation (None: as in `pose`); scan (N, 3); sides: (side, sign, shoulder joint), sign +1 for the left;
-    lateral, up (3,): the placed body's axes; centre (3,): its torso's centre."""
+    lateral, up (3,): the placed body's axes; centre (3,): its torso's centre; reach_margin: metres the scan
+    must reach beyond the arm before the arm is moved; reach_miss: metres from every hand tried beyond which
+    the scan's extreme is no hand."""
     relative = scan - centre
     current = arm_vertices(None)
     reach = {elevation: arm_vertices(elevation) for elevation in REACH_ELEVATIONS}
@@ -126,7 +127,7 @@ def held_out_arms(pose, arm_vertices, scan, sides, lateral, up, centre):
         out = relative @ lateral * sign
         far = relative[out >= np.quantile(out, REACH_QUANTILE) - REACH_BAND]
         target = np.array([(far @ lateral * sign).mean(), (far @ up).mean()])
-        if target[0] < float(((current[side] - centre) @ lateral * sign).max()) + REACH_MARGIN:
+        if target[0] < float(((current[side] - centre) @ lateral * sign).max()) + reach_margin:
             continue
         misses = []
         for elevation, arms in reach.items():
@@ -134,135 +135,196 @@ def held_out_arms(pose, arm_vertices, scan, sides, lateral, up, centre):
             hand = arm[np.argmax(arm @ lateral * sign)]
             misses.append((float(np.hypot(hand @ lateral * sign - target[0], hand @ up - target[1])), elevation))
         miss, elevation = min(misses)
-        if miss < REACH_MISS:
+        if miss < reach_miss:
             pose[joint] = torch.as_tensor([0.0, 0.0, sign * elevation], dtype=pose.dtype)
             changed.append(side)
     return changed
 
 
-def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60, seed: int = 0) -> GlobalFit:
-    """Best rigid placement and height of `body` for scan points (N, 3) in the canonical frame (y up), its
-    soles on the scan's floor (a pedestal under the person is to be removed before)."""
-    rng = np.random.default_rng(seed)
-    scan = points[rng.choice(len(points), min(3000, len(points)), replace=False)]
-    scan_tree = cKDTree(scan)
-    base_shape = body.default_shape()
-    names = list(body.shape_names)
-    height_index = names.index("height") if "height" in names else None
-    rest = body.pose_preset("rest", base_shape)
-    vertex_pick = np.random.default_rng(seed + 1).choice(body.num_vertices, 2000, replace=False)
-    scan_height = float(np.ptp(scan[:, 1]))
-    counter = {"n": 0}
+class Placement(NamedTuple):
+    """The local search's variables (BOBYQA's vector, packed and unpacked here only): the yaw (radians about
+    the vertical), a shift (metres) from the placement anchored on the scan's floor and centre, and the
+    height phenotype."""
 
-    def posed(height, rotation: Rotation, arms=None, every_vertex=False):
+    yaw: float
+    shift_x: float = 0.0
+    shift_y: float = 0.0
+    shift_z: float = 0.0
+    height: float = 0.5
+
+    @property
+    def shift(self) -> np.ndarray:
+        return np.array([self.shift_x, self.shift_y, self.shift_z])
+
+    def vector(self) -> np.ndarray:
+        return np.array(self, dtype=np.float64)
+
+    @classmethod
+    def from_vector(cls, x) -> "Placement":
+        return cls(*(float(v) for v in x))
+
+
+# How far BOBYQA may move each variable from its start, and its first steps. The soles stay within
+# SOLE_SLACK of the scan's floor: left free, a trimmed Chamfer would rather shrink the body and float it
+# mid-scan, its head and feet counted among the trimmed outliers.
+SEARCH_REACH = Placement(0.6, 0.3, SOLE_SLACK, 0.3, 0.3)
+SEARCH_STEP = Placement(0.15, 0.03, 0.01, 0.03, 0.05)
+REFINED_STARTS = 3  # the best yaw starts refined by BOBYQA
+
+
+class PlacementSearch:
+    """The body in its rest pose (arms as searched) at a height and turn, scored against a sample of the scan
+    by the trimmed Chamfer; counts its body evaluations."""
+
+    def __init__(self, body, points: np.ndarray, seed: int):
+        rng = np.random.default_rng(seed)
+        self.body = body
+        self.scan = points[rng.choice(len(points), min(3000, len(points)), replace=False)]
+        self.scan_tree = cKDTree(self.scan)
+        self.base_shape = body.default_shape()
+        names = list(body.shape_names)
+        self.height_index = names.index("height") if "height" in names else None
+        self.rest = body.pose_preset("rest", self.base_shape)
+        self.vertex_pick = np.random.default_rng(seed + 1).choice(body.num_vertices, 2000, replace=False)
+        self.evaluations = 0
+
+    def posed(self, height, rotation: Rotation, arms=None, every_vertex=False):
         """Shape and vertices (the cost's sample of them, or all) of the body at `height`, turned by `rotation`."""
-        shape = base_shape.clone()
-        if height_index is not None:
-            shape[0, height_index] = float(np.clip(height, 0.0, 1.0))
-        pose = rest.clone() if arms is None else arms.clone()
+        shape = self.base_shape.clone()
+        if self.height_index is not None:
+            shape[0, self.height_index] = float(np.clip(height, 0.0, 1.0))
+        pose = self.rest.clone() if arms is None else arms.clone()
         pose[0, 0] = torch.as_tensor(rotation.as_rotvec(), dtype=pose.dtype)
         with torch.no_grad():
-            vertices = body.forward(shape, pose).vertices[0].numpy()
-        return shape, vertices if every_vertex else vertices[vertex_pick]
+            vertices = self.body.forward(shape, pose).vertices[0].numpy()
+        return shape, vertices if every_vertex else vertices[self.vertex_pick]
 
-    def rotation_of(yaw, flip):
-        return Rotation.from_rotvec([0.0, yaw, 0.0]) * (Rotation.from_rotvec([np.pi, 0, 0]) if flip else Rotation.identity())
+    @staticmethod
+    def rotation_of(yaw, flip) -> Rotation:
+        upside_down = Rotation.from_rotvec([np.pi, 0, 0]) if flip else Rotation.identity()
+        return Rotation.from_rotvec([0.0, yaw, 0.0]) * upside_down
 
-    def placed(yaw, flip, height, shift=(0.0, 0.0, 0.0)):
-        """Cost, translation, shape and rotation of the body turned by (yaw, flip) at `height`, its feet on the
-        scan's floor (its ceiling when upside down) and centred on the scan, then moved by `shift`."""
-        shape, vertices = posed(height, rotation_of(yaw, flip))
+    def placed(self, at: Placement, flip: bool):
+        """Cost, translation, shape and rotation of the body at `at`: turned by (yaw, flip), its feet on the
+        scan's floor (its ceiling when upside down) and centred on the scan, then shifted."""
+        scan = self.scan
+        shape, vertices = self.posed(at.height, self.rotation_of(at.yaw, flip))
         soles = scan[:, 1].max() - vertices[:, 1].max() if flip else scan[:, 1].min() - vertices[:, 1].min()
         offset = np.array([np.median(scan[:, 0]) - np.median(vertices[:, 0]), soles,
-                           np.median(scan[:, 2]) - np.median(vertices[:, 2])]) + shift
-        counter["n"] += 1
-        return trimmed_chamfer(scan_tree, scan, vertices + offset), offset, shape, rotation_of(yaw, flip)
+                           np.median(scan[:, 2]) - np.median(vertices[:, 2])]) + at.shift
+        self.evaluations += 1
+        return trimmed_chamfer(self.scan_tree, scan, vertices + offset), offset, shape, self.rotation_of(at.yaw, flip)
 
-    # Height: the body's height is close to linear in its height phenotype; two probes invert it.
-    if height_index is not None:
-        probes = []
-        for h in (0.2, 0.8):
-            _, v = posed(h, Rotation.identity())
-            probes.append(np.ptp(v[:, 1]))
+    def cost(self, at: Placement, flip: bool) -> float:
+        return self.placed(at, flip)[0]
+
+    def initial_height(self) -> float:
+        """The height phenotype whose body is as tall as the scan: the body's height is close to linear in it,
+        and two probes invert it."""
+        if self.height_index is None:
+            return 0.5
+        probes = [np.ptp(self.posed(h, Rotation.identity())[1][:, 1]) for h in (0.2, 0.8)]
         slope = (probes[1] - probes[0]) / 0.6
-        height0 = float(np.clip(0.2 + (scan_height - probes[0]) / slope, 0.0, 1.0))
-    else:
-        height0 = 0.5
+        return float(np.clip(0.2 + (float(np.ptp(self.scan[:, 1])) - probes[0]) / slope, 0.0, 1.0))
 
-    candidates = []
-    for flip in (False, True):
-        for yaw in np.linspace(0, 2 * np.pi, starts, endpoint=False):
-            cost, offset, _, _ = placed(yaw, flip, height0)
-            candidates.append((cost, yaw, flip, offset))
-    candidates.sort(key=lambda c: c[0])
-    # The reader's up axis is right for nearly every scan: turning the person over must pay clearly.
-    upright = min(c[0] for c in candidates if not c[2])
-    flipped = min(c[0] for c in candidates if c[2])
-    keep_flip = flipped < FLIP_MARGIN * upright
-    candidates = [c for c in candidates if c[2] == keep_flip]
-
-    def placed_with(arms):
-        rotation = Rotation.from_rotvec(best.orientation)
-        _, vertices = posed(best.shape[height_index] if height_index is not None else 0.5, rotation, arms)
-        counter["n"] += 1
-        return trimmed_chamfer(scan_tree, scan, vertices + best.translation)
-
-    def refine(yaw, flip):
-        """BOBYQA over (yaw, shift from the anchored placement, height) from a start; (cost, x)."""
-        x0 = np.array([yaw, 0.0, 0.0, 0.0, height0])
-
-        def objective(x, grad):
-            return placed(x[0], flip, x[4], x[1:4])[0]
-
-        opt = nlopt.opt(nlopt.LN_BOBYQA, 5)
-        opt.set_min_objective(objective)
-        # The soles stay within SOLE_SLACK of the scan's floor: left free, a trimmed Chamfer would rather
-        # shrink the body and float it mid-scan, its head and feet counted among the trimmed outliers.
-        reach = np.array([0.6, 0.3, SOLE_SLACK, 0.3, 0.3])
-        opt.set_lower_bounds((x0 - reach).tolist())
-        opt.set_upper_bounds((x0 + reach).tolist())
-        opt.set_initial_step([0.15, 0.03, 0.01, 0.03, 0.05])
+    def refine(self, start: Placement, flip: bool, evaluations: int):
+        """BOBYQA over the placement's variables from `start`; (cost, placement)."""
+        x0 = start.vector()
+        opt = nlopt.opt(nlopt.LN_BOBYQA, len(x0))
+        opt.set_min_objective(lambda x, grad: self.cost(Placement.from_vector(x), flip))
+        opt.set_lower_bounds((x0 - SEARCH_REACH.vector()).tolist())
+        opt.set_upper_bounds((x0 + SEARCH_REACH.vector()).tolist())
+        opt.set_initial_step(SEARCH_STEP.vector().tolist())
         opt.set_maxeval(evaluations)
         try:
             x = np.asarray(opt.optimize(x0.tolist()))
         except nlopt.RoundoffLimited:
             x = x0
-        return placed(x[0], flip, x[4], x[1:4])[0], x
+        found = Placement.from_vector(x)
+        return self.cost(found, flip), found
 
-    def refine_from(yaw, flip):
+
+def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60, seed: int = 0,
+               flip_margin: float = 0.8, reach_margin: float = 0.08, reach_miss: float = 0.15) -> GlobalFit:
+    """Best rigid placement and height of `body` for scan points (N, 3) in the canonical frame (y up), its
+    soles on the scan's floor (a pedestal under the person is to be removed before). starts: yaw starts per
+    up-axis hypothesis; evaluations: BOBYQA's per refined start; flip_margin: turning the person over must
+    bring the cost below this share of the upright cost; reach_margin, reach_miss: `held_out_arms`."""
+    search = PlacementSearch(body, points, seed)
+    height = search.initial_height()
+    candidates, flip = _ranked_starts(search, starts, height, flip_margin)
+    cost, at = _refine_best(search, candidates, flip, evaluations)
+    cost, at, flip = _front_or_back(search, points, cost, at, flip, height, evaluations)
+    final, translation, shape, rotation = search.placed(at, flip)
+    best = GlobalFit(rotation.as_rotvec(), translation, shape[0].numpy().astype(np.float64), None, final, flip, 0)
+    arms = _place_arms(search, best, at.height, rotation, translation, reach_margin, reach_miss)
+    best.pose = arms.numpy()[0]
+    best.evaluations = search.evaluations
+    return best
+
+
+def _ranked_starts(search: PlacementSearch, starts: int, height: float, flip_margin: float):
+    """The yaw starts of the kept up-axis hypothesis, best first, and whether it is upside down. The reader's
+    up axis is right for nearly every scan: turning the person over must pay clearly."""
+    candidates = []
+    for flip in (False, True):
+        for yaw in np.linspace(0, 2 * np.pi, starts, endpoint=False):
+            candidates.append((search.cost(Placement(yaw, height=height), flip), Placement(yaw, height=height), flip))
+    candidates.sort(key=lambda c: c[0])
+    upright = min(c[0] for c in candidates if not c[2])
+    flipped = min(c[0] for c in candidates if c[2])
+    keep_flip = flipped < flip_margin * upright
+    return [c[1] for c in candidates if c[2] == keep_flip], keep_flip
+
+
+def _refine_best(search: PlacementSearch, candidates: list, flip: bool, evaluations: int):
+    """The best starts refined side by side (each a chain of cheap evaluations that leaves the second core
+    idle); the evaluations that forked processes made are counted from their results. (cost, placement)."""
+    def refine_from(start):
         def task(here):
-            start = counter["n"]
-            return refine(yaw, flip) + (flip, counter["n"] - start)
+            before = search.evaluations
+            return search.refine(start, flip, evaluations) + (search.evaluations - before,)
         return task
 
-    # The three best starts refined side by side (each a chain of cheap evaluations that leaves the second
-    # core idle); the evaluations that forked processes made are counted from their results.
-    before = counter["n"]
-    refined = side_by_side([refine_from(yaw, flip) for _, yaw, flip, _ in candidates[:3]])
-    counter["n"] = before + sum(r[3] for r in refined)
-    cost, x, flip = min((r[:3] for r in refined), key=lambda r: r[0])
-    # Front or back: the best placement and the same turned round, each refined; the feet tell them apart
-    # where the scan shows them, the Chamfer cost elsewhere.
+    before = search.evaluations
+    refined = side_by_side([refine_from(start) for start in candidates[:REFINED_STARTS]])
+    search.evaluations = before + sum(r[2] for r in refined)
+    return min((r[:2] for r in refined), key=lambda r: r[0])
+
+
+def _front_or_back(search: PlacementSearch, points, cost, at: Placement, flip: bool, height: float, evaluations: int):
+    """The placement, or the other way round refined from the initial `height` and no shift: the feet tell them
+    apart where the scan shows them, the Chamfer cost elsewhere. (cost, placement, flip)."""
     with one_thread():  # as the other refinements, so that forked or not the placement is the same
-        hypotheses = [(cost, x, flip), refine(x[0] + np.pi, flip) + (flip,)]
-    _, translation, _, rotation = placed(x[0], flip, x[4], x[1:4])
-    vertices = posed(x[4], rotation, every_vertex=True)[1] + translation
-    upright_frame = np.diag([1.0, -1.0, -1.0]) if flip else np.eye(3)  # the toes are looked for with the feet down
+        hypotheses = [(cost, at, flip),
+                      search.refine(Placement(at.yaw + np.pi, height=height), flip, evaluations) + (flip,)]
+    _, translation, _, rotation = search.placed(at, flip)
+    vertices = search.posed(at.height, rotation, every_vertex=True)[1] + translation
+    upright_frame = HALF_TURN_X if flip else np.eye(3)  # the toes are looked for with the feet down
     lateral = upright_frame @ rotation.apply([1.0, 0.0, 0.0])  # the body's left, feet down
     toes = toe_direction(points @ upright_frame, vertices @ upright_frame, lateral)
-    if toes is not None:
-        toes = toes @ upright_frame
-        cost, x, flip = max(hypotheses, key=lambda h: float(rotation_of(h[1][0], h[2]).apply([0.0, 0.0, 1.0]) @ toes))
-    else:
-        cost, x, flip = min(hypotheses, key=lambda h: h[0])
-    final, translation, shape, rotation = placed(x[0], flip, x[4], x[1:4])
-    best = GlobalFit(rotation.as_rotvec(), translation, shape[0].numpy().astype(np.float64), None, final, flip, 0)
-    arms = _arm_search(body, rest, best, lambda arms: placed_with(arms), JOINT_INDEX)
+    if toes is None:
+        return min(hypotheses, key=lambda h: h[0])
+    toes = toes @ upright_frame
+    return max(hypotheses, key=lambda h: float(search.rotation_of(h[1].yaw, h[2]).apply([0.0, 0.0, 1.0]) @ toes))
+
+
+def _place_arms(search: PlacementSearch, best: GlobalFit, height, rotation, translation, reach_margin, reach_miss):
+    """The rest pose with each arm raised or lowered: first as the trimmed Chamfer prefers, then where the scan
+    reaches out farther than that arm (`held_out_arms`). (1, J, 3)."""
+    body = search.body
+
+    def placed_with(arms):
+        _, vertices = search.posed(height, Rotation.from_rotvec(best.orientation), arms)
+        search.evaluations += 1
+        return trimmed_chamfer(search.scan_tree, search.scan, vertices + best.translation)
+
+    arms = _arm_search(body, search.rest, best, placed_with, JOINT_INDEX)
     arm_index = {"left": np.flatnonzero(np.isin(body.part_labels, ARM_PARTS_L)),
                  "right": np.flatnonzero(np.isin(body.part_labels, ARM_PARTS_R))}
     sides = (("left", 1.0, JOINT_INDEX["left_shoulder"]), ("right", -1.0, JOINT_INDEX["right_shoulder"]))
-    as_searched = posed(x[4], rotation, arms, every_vertex=True)[1] + translation
-    counter["n"] += 1
+    as_searched = search.posed(height, rotation, arms, every_vertex=True)[1] + translation
+    search.evaluations += 1
 
     def arm_vertices(elevation):
         """Each side's arm vertices, with both shoulders at `elevation` (None: as the arm search left them)."""
@@ -271,13 +333,11 @@ def global_fit(body, points: np.ndarray, starts: int = 12, evaluations: int = 60
             trial = arms.clone()
             for _, sign, joint in sides:
                 trial[0, joint] = torch.as_tensor([0.0, 0.0, sign * elevation], dtype=trial.dtype)
-            vertices = posed(x[4], rotation, trial, every_vertex=True)[1] + translation
-            counter["n"] += 1
+            vertices = search.posed(height, rotation, trial, every_vertex=True)[1] + translation
+            search.evaluations += 1
         return {side: vertices[index] for side, index in arm_index.items()}
 
     torso = as_searched[body.part_labels == PART_INDEX["torso"]]
-    held_out_arms(arms[0], arm_vertices, scan, sides, rotation.apply([1.0, 0.0, 0.0]), rotation.apply([0.0, 1.0, 0.0]),
-                  torso.mean(0))
-    best.pose = arms.numpy()[0]
-    best.evaluations = counter["n"]
-    return best
+    held_out_arms(arms[0], arm_vertices, search.scan, sides, rotation.apply([1.0, 0.0, 0.0]),
+                  rotation.apply([0.0, 1.0, 0.0]), torso.mean(0), reach_margin, reach_miss)
+    return arms

@@ -20,8 +20,8 @@ GAP = 0.0015  # between the inner garment and the outer one's inner side: shells
 FLOOR = 0.001  # the lowest height over the body that a lowered vertex is given
 
 
-def tuck_under(garments: dict, body_vertices: np.ndarray, body_faces: np.ndarray, points: np.ndarray, labels: np.ndarray,
-               gap: float = GAP, spread: int = 3) -> dict:
+def tuck_under(garments: dict, body_vertices: np.ndarray, body_faces: np.ndarray, points: np.ndarray,
+               labels: np.ndarray, gap: float = GAP, spread: int = 3) -> dict:
     """{class: (V, 3) displacement} for posed garment meshes {class: (vertices (V, 3), faces)} on the posed
     body, given the scan's fitting points (N, 3) and their labels (N,). Garments that nothing covers get
     zeros. Each lowering is spread `spread` rings over the garment's own mesh (never made smaller), so that

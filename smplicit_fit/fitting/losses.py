@@ -13,6 +13,8 @@ import torch
 from scipy.spatial import cKDTree
 
 from ..garment_classes import LABELS
+from ..garments.precision import network_precision
+from ..geometry.normals import vertex_normals
 
 ROBUST_SCALE = 0.03  # metres: residuals beyond this count less (Geman-McClure)
 CM2 = 1e4  # m^2 -> cm^2
@@ -28,14 +30,6 @@ def geman_mcclure(residual: torch.Tensor, scale: float = ROBUST_SCALE) -> torch.
     return squared * scale**2 / (squared + scale**2)
 
 
-def vertex_normals(vertices: torch.Tensor, faces: torch.Tensor) -> torch.Tensor:
-    """Area-weighted unit vertex normals (V, 3) of a mesh (V, 3), differentiable."""
-    a, b, c = vertices[faces[:, 0]], vertices[faces[:, 1]], vertices[faces[:, 2]]
-    face_normals = torch.linalg.cross(b - a, c - a)
-    normals = torch.zeros_like(vertices).index_add_(0, faces.reshape(-1), face_normals.repeat_interleave(3, 0))
-    return normals / normals.norm(dim=-1, keepdim=True).clamp_min(1e-12)
-
-
 class BodyTerms:
     """Evaluates the body terms for a state; holds the per-fit constants (labels, faces, joint targets)."""
 
@@ -45,13 +39,14 @@ class BodyTerms:
         self.faces = torch.as_tensor(body.faces, dtype=torch.long)
         labels = target.labels
         self.skin = np.nonzero(labels == LABELS["skin"])[0] if labels is not None else np.arange(len(target.points))
-        self.clothed = np.nonzero((labels != LABELS["skin"]) & (labels != 255))[0] if labels is not None else np.zeros(0, int)
+        self.clothed = (np.nonzero((labels != LABELS["skin"]) & (labels != 255))[0] if labels is not None
+                        else np.zeros(0, int))
         self.joints = joints  # (mask (J,), positions (J, 3)) or None
         self.shape_mean = shape_mean
         self.robust_scale = ROBUST_SCALE
 
-    def __call__(self, state, weights: dict, rng: np.random.Generator, n_points: int, robust_scale: float = ROBUST_SCALE,
-                 out=None) -> dict:
+    def __call__(self, state, weights: dict, rng: np.random.Generator, n_points: int,
+                 robust_scale: float = ROBUST_SCALE, out=None) -> dict:
         """Terms of the given weights (zero-weight terms are skipped). robust_scale: residuals beyond it count
         less; early stages use a larger one so that far-away parts (a raised arm) still pull. out: the state's
         body output, where the caller has it already."""
@@ -107,6 +102,28 @@ def weighted_sum(terms: dict, weights: dict) -> torch.Tensor:
         part = weights.get(name, 0.0) * value
         total = part if total is None else total + part
     return total if total is not None else torch.zeros(())
+
+
+def surface_term(predicted: torch.Tensor) -> torch.Tensor:
+    """Eq. 5 on the garment's scan points (d = 0): mean |C| in millimetres."""
+    return 1000 * predicted.abs().mean()
+
+
+def free_space_term(predicted: torch.Tensor, distance: torch.Tensor) -> torch.Tensor:
+    """Eq. 5 on free-space samples: mean |C - d| in millimetres, d their clipped distance to the scan."""
+    return 1000 * (predicted - distance).abs().mean()
+
+
+def surface_error_mm(model, body, params, samples) -> float:
+    """Mean |C(P_beta(unposed q), z)| (mm) over a garment's scan points `samples.surface`, with the codes and
+    body as `params` hold them: Eq. 5's surface term, reported at a garment's start and end."""
+    with torch.no_grad():
+        shape, pose = params.shape(), params.pose()
+        points = torch.as_tensor(samples.surface, dtype=body.dtype)[None]
+        unposed = body.unpose_points(points, shape, pose, params.translation, kind=model.pose_kind).float()
+        with network_precision():
+            predicted = model.garment_udf(unposed, body, shape.float(), params.codes[model.cls])[0].float()
+        return float(1000 * predicted.abs().mean())
 
 
 def false_cloth(predicted: torch.Tensor, distance: torch.Tensor, threshold: float) -> torch.Tensor:

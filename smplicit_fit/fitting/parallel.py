@@ -1,11 +1,10 @@
 """Independent parts of a fit side by side, one core each.
 
-A body step is hundreds of small tensor ops and tree queries: on 2 cores it takes 128-135 ms with two torch
-threads and 133-140 ms with one, so the second core is idle. Independent parts (the body-all stage's two
-hypotheses, the placement's refinements of its best starts, the garments' extractions) forked onto two cores
-then take about the time of one. Every task runs on one torch thread, forked or in turn, so the numbers do
-not depend on how many cores the machine has. In turn on a machine with several cores (forking switched
-off), an extraction takes 1.47x as long as on two threads; the body parts hardly change.
+A body step is hundreds of small tensor ops and tree queries: a second torch thread hardly speeds it up, so
+the second core is idle. Independent parts (the body-all stage's two hypotheses, the placement's
+refinements of its best starts, the garments' extractions) forked onto two cores then take about the time
+of one. Every task runs on one torch thread, forked or in turn, so the numbers do not depend on how many
+cores the machine has.
 """
 import contextlib
 import multiprocessing

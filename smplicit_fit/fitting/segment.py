@@ -6,10 +6,10 @@ Where the scan has colours, points coloured like the confidently bare points are
 Feet are shoes only where the scan lies clearly outside them as a whole (`bare_feet`). Whether the lower
 garment is pants or a skirt, the two garment models decide (`lower_garment_by_models`); after the garment
 fit, the models refine the labels (`relabel_by_models`), except on a forearm that showed no sleeve before,
-and a patch of skin that one garment encloses becomes that garment (`fill_enclosed_skin`). A fitted garment
-that the labels show under less than half of its surface is not kept (`clothed_share`). Long hair over the
-back, which the body parts give to the top, goes to the hair where it lies outside the top's surface
-(`long_hair_by_models`).
+and a patch of skin that one garment encloses becomes that garment (`fill_enclosed_skin`). How much of a
+fitted garment the labels show as cloth (`clothed_share`) decides whether a self-found one is kept. Long hair
+over the back, which the body parts give to the top, goes to the hair where it lies outside the top's
+surface (`long_hair_by_models`). The recipe's segment, hair and relabel stages call these.
 """
 import numpy as np
 import torch
@@ -21,43 +21,30 @@ from ..garment_classes import IGNORE_LABEL, LABELS
 from ..garments.model import model_for
 from ..garments.precision import network_precision
 from ..garments.reconstruct import fit_code
-from .losses import vertex_normals
-from .stages import GarmentSamples
+from ..geometry.normals import vertex_normals
+from .target import GarmentSamples
 
 SKIN_OFFSET = 0.007  # metres: points closer to the fitted body than this are taken as skin
 # metres: feet whose scan points lie a median of less than this outside the fitted feet are bare. A shoe
-# adds its sole and upper over most of the foot; a bare foot, fitted well or badly, scatters around zero
-# (saved fits of the bench scans: bare feet -0.8 to 2.0 mm, shoes 9 to 16 mm).
+# adds its sole and upper over most of the foot; a bare foot, fitted well or badly, scatters around zero.
 SHOE_MIN_OFFSET = 0.005
 # A forearm with fewer of its points than this labelled upper before the garment fit is bare: the upper
 # model's surface may not claim it afterwards. Sleeves end above the elbow or near the wrist; a fitted
-# sleeve that reaches the wrist over a bare forearm is the model's guess, not the scan's (saved fits of
-# bench scans 0-7: long sleeves 0.60-0.75 of the forearm before the garment fit, short ones 0.01-0.29).
+# sleeve that reaches the wrist over a bare forearm is the model's guess, not the scan's.
 SLEEVE_MIN_SHARE = 0.4
 # A patch of skin labels is a garment's if at least this share of the labels around it are that garment's,
 # it reaches no body end and its edge is one ring: clothes have no holes but their openings, and every
 # opening leads to an end or to another garment. A band round the body (a bare midriff between a top and
-# trousers whose waist was taken for the top) has two rings (unlabelled bench scans 0-6: both such midriffs
-# two, every tight-garment patch of 100 points or more one).
+# trousers whose waist was taken for the top) has two rings.
 ENCLOSED_SHARE = 0.9
 # Or half of them, if that garment is the one of the body part under the patch: tight trousers on the thighs
-# taken for skin are bordered by the trousers below and the top's hem above (saved fits of bench scans 0 and
-# 2-6: scan_000 78.1 -> 83.8 %, scan_006 75.9 -> 78.9 %, the other four unchanged).
+# taken for skin are bordered by the trousers below and the top's hem above.
 ENCLOSED_PART_SHARE = 0.5
-# A garment found by segmenting the scan is kept only if the scan shows clothing (any garment's label) under at
-# least this share of its fitted surface. The models complete what they are given: a few patches of skin
-# taken for cloth on a bare leg become whole trousers. Unlabelled fits of bench scans 0-7: 0.65-1.00 for
-# every garment they wear; trousers fitted to 265 such points on a bare-legged statue: 0.31.
-MIN_CLOTHED_SHARE = 0.5
 CLOTHED_REACH = 0.03  # metres: a garment vertex farther than this from every scan point is not seen
 # Long hair over the back is labelled as the top by body part. Fitted without the back behind and below the
-# neck (to LONG_HAIR_DROP under the neck joint), the top's model puts its back where the rest of the top and
-# its prior place it; scan points there more than LONG_HAIR_MARGIN outside that surface are hair. Chosen
-# offline on saved fits of bench scans 0 and 2-6 (the back's points right 32-91 % -> 38-86 %); whole
-# unlabelled fits with this rule alone: median of scans 0-7 84.1 -> 86.5 %, held-out scans 8-11: the one
-# with long hair 80.3 -> 82.3 %, the three without unchanged.
-LONG_HAIR_DROP = 0.30
-LONG_HAIR_MARGIN = 0.006
+# neck (to `drop` under the neck joint), the top's model puts its back where the rest of the top and its
+# prior place it; scan points there more than `margin` outside that surface are hair (`long_hair_by_models`;
+# the defaults are the hair stage's).
 BODY_ENDS = ("head", "hand_l", "hand_r", "foot_l", "foot_r")
 PART_CLASS = {
     "torso": "upper", "neck": "upper", "upperarm_l": "upper", "upperarm_r": "upper", "lowerarm_l": "upper",
@@ -138,11 +125,8 @@ def relabel_by_models(body, state, target, labels, models, margin=0.006):
     """Where a garment model places its surface on a point, the point is that garment's: the class whose
     model explains a point best wins ("which model explains a point best"). Points on the fitted body count
     too: a tight top lies within SKIN_OFFSET of a body fitted on it, and only the garment model tells it
-    from skin (share of vertices as in the truth, median: bench scans 0-3 68 % -> 73 %, scans 4-7 73.5 % -> 74.3 %).
-    A forearm that had no sleeve before stays bare (`bare_forearms`: scans 0-7 79.3 -> 82.7 % median, where
-    it was chosen; held-out scans 8-11 better on all four, by 0.8 to 3.5 points). Skin patches a garment
-    encloses then become that garment (`fill_enclosed_skin`: scans 0-3 median 82.3 -> 85.7 %, scans 0-7
-    82.3 -> 84.0 %; best +4.1 points, worst -0.5)."""
+    from skin. A forearm that had no sleeve before stays bare (`bare_forearms`). Skin patches a garment
+    encloses then become that garment (`fill_enclosed_skin`)."""
     offset, parts = body_offsets(body, state, target.points)
     best_class = np.full(len(labels), 255, np.uint8)
     best_value = np.full(len(labels), np.inf)
@@ -250,17 +234,18 @@ def lower_garment_by_models(body, state, target, labels, rng, iterations=40, lim
         z = fit_code(model, body, shape.float(), points, distances, iterations=iterations, points_per_step=2048,
                      seed=int(rng.integers(1 << 31)))
         with torch.no_grad(), network_precision():
-            predicted = model.garment_udf(points[None], body, shape.float(), torch.as_tensor(z, dtype=torch.float32)[None])[0].float()
-        # The median: bare thighs taken for cloth under a mini skirt must not decide it (saved fits of the
-        # bench scans: the mean chose pants for scan_002's mini skirt, 19.5 against 22.2 mm; the median skirt,
-        # 15.1 against 18.3; the other seven keep margins of 7 mm or more either way).
+            predicted = model.garment_udf(points[None], body, shape.float(),
+                                          torch.as_tensor(z, dtype=torch.float32)[None])[0].float()
+        # The median: bare thighs taken for cloth under a mini skirt must not decide it (the mean took such a
+        # mini skirt for pants).
         errors[cls] = float(1000 * (predicted - distances).abs().median())
     out = labels.copy()
     out[lower] = LABELS[min(errors, key=errors.get)]
     return out, errors
 
 
-def long_hair_by_models(body, state, target, labels, rng, iterations=60, limit=3000, models=None):
+def long_hair_by_models(body, state, target, labels, rng, iterations=60, limit=3000, models=None, drop=0.30,
+                        margin=0.006):
     """Labels with the points of the upper back that lie outside the top's surface given to the hair, and how
     many. Only where the head has hair (at least 200 points) and the back is labelled as the top."""
     if np.sum(labels == LABELS["hair"]) < 200:
@@ -274,7 +259,7 @@ def long_hair_by_models(body, state, target, labels, rng, iterations=60, limit=3
         unposed = body.unpose_points(torch.as_tensor(target.points[trunk], dtype=body.dtype)[None], shape, pose,
                                      state.translation, kind=model.pose_kind)[0]
         neck = body.canonical_output(shape, model.pose_kind).joints[0, JOINT_INDEX["neck"]].numpy()
-    behind = (unposed[:, 2].numpy() < neck[2] - 0.02) & (unposed[:, 1].numpy() > neck[1] - LONG_HAIR_DROP)
+    behind = (unposed[:, 2].numpy() < neck[2] - 0.02) & (unposed[:, 1].numpy() > neck[1] - drop)
     back, unposed = trunk[behind], unposed[torch.as_tensor(behind)].float()
     if not len(back):
         return labels, 0
@@ -286,7 +271,7 @@ def long_hair_by_models(body, state, target, labels, rng, iterations=60, limit=3
                  seed=int(rng.integers(1 << 31)))
     with torch.no_grad(), network_precision():
         values = model.garment_udf(unposed[None], body, shape.float(), torch.as_tensor(z, dtype=torch.float32)[None])[0]
-    hair = back[values.float().numpy() > model.threshold + LONG_HAIR_MARGIN]
+    hair = back[values.float().numpy() > model.threshold + margin]
     out = labels.copy()
     out[hair] = LABELS["hair"]
     return out, len(hair)

@@ -8,6 +8,12 @@ import torch
 
 @dataclass
 class FitState:
+    """The parameters a fit optimises, canonical frame (metres, y up, facing +z), batch of one.
+
+    The body's vertices are `body.forward(shape(), pose(), translation)`. Shapes with bounded phenotypes
+    (Anny's six, in [0, 1]) are optimised as logits, so that no step leaves their range.
+    """
+
     body: object
     shape_raw: torch.Tensor  # (1, S): logits of phenotypes in [0, 1] (Anny) or betas as they are
     orientation: torch.Tensor  # (1, 3) global rotation (the pelvis joint), axis-angle
@@ -18,12 +24,25 @@ class FitState:
 
     @classmethod
     def start(cls, body, shape=None, pose=None, translation=None) -> "FitState":
-        bounded = tuple(body.shape_names) == ("gender", "age", "muscle", "weight", "height", "proportions")
+        """The body's default shape in its rest pose at the origin, or the values given."""
+        bounded = body.bounded_shape
         shape = body.default_shape() if shape is None else torch.as_tensor(shape, dtype=body.dtype).reshape(1, -1)
         raw = torch.logit(shape.clamp(0.02, 0.98)) if bounded else shape.clone()
-        pose = body.pose_preset("rest", shape) if pose is None else torch.as_tensor(pose, dtype=body.dtype).reshape(1, -1, 3)
-        translation = torch.zeros(1, 3, dtype=body.dtype) if translation is None else torch.as_tensor(translation, dtype=body.dtype).reshape(1, 3)
+        pose = (body.pose_preset("rest", shape) if pose is None
+                else torch.as_tensor(pose, dtype=body.dtype).reshape(1, -1, 3))
+        translation = (torch.zeros(1, 3, dtype=body.dtype) if translation is None
+                       else torch.as_tensor(translation, dtype=body.dtype).reshape(1, 3))
         return cls(body, raw.clone(), pose[:, :1].clone(), pose[:, 1:].clone(), translation.clone(), {}, bounded)
+
+    def place(self, shape, pose, orientation, translation) -> None:
+        """Take a placement's values in place: shape (S,), pose (J, 3), orientation (3,), translation (3,)."""
+        dtype = self.body.dtype
+        with torch.no_grad():
+            shape = torch.as_tensor(shape, dtype=dtype)[None]
+            self.shape_raw.copy_(torch.logit(shape.clamp(0.02, 0.98)) if self.bounded else shape)
+            self.body_pose.copy_(torch.as_tensor(pose, dtype=dtype)[None, 1:])
+            self.orientation.copy_(torch.as_tensor(orientation, dtype=dtype)[None])
+            self.translation.copy_(torch.as_tensor(translation, dtype=dtype)[None])
 
     def shape(self) -> torch.Tensor:
         return torch.sigmoid(self.shape_raw) if self.bounded else self.shape_raw
@@ -66,14 +85,6 @@ class FitState:
 
     def body_output(self):
         return self.body.forward(self.shape(), self.pose(), self.translation)
-
-    def snapshot(self) -> dict:
-        return {
-            "shape": self.shape().detach()[0].tolist(),
-            "pose": self.pose().detach()[0].tolist(),
-            "translation": self.translation.detach()[0].tolist(),
-            "codes": {c: z.detach()[0].tolist() for c, z in self.codes.items()},
-        }
 
     def copy(self) -> "FitState":
         return FitState(self.body, self.shape_raw.detach().clone(), self.orientation.detach().clone(),

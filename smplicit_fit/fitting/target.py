@@ -7,7 +7,8 @@ import torch
 import trimesh
 from scipy.spatial import cKDTree
 
-from ..garment_classes import CLASSES, D_MAX, LABELS
+from ..garment_classes import D_MAX, LABELS
+from ..geometry.normals import estimate_point_normals, unit_vectors
 
 LEG_CLASSES = ("pants", "skirt")  # garments that may end anywhere down the legs
 ARM_CLASSES = ("upper",)  # garments whose sleeves may end anywhere along the arms
@@ -15,6 +16,10 @@ ARM_CLASSES = ("upper",)  # garments whose sleeves may end anywhere along the ar
 
 @dataclass
 class ScanTarget:
+    """The scan points a fit is scored on, canonical frame (metres, y up): at most a recipe's `max_points`,
+    area-uniform samples of a mesh or a subset of a cloud, with unit outward normals, labels (0 skin, 1-5
+    garments, 255 ignore) once known, colours where the scan has them, and KD-trees for nearest queries."""
+
     points: np.ndarray  # (N, 3) canonical frame, metres
     normals: np.ndarray  # (N, 3) unit, outwards
     labels: np.ndarray | None  # (N,) uint8 or None
@@ -27,7 +32,7 @@ class ScanTarget:
         points = np.asarray(scan.points, np.float64)
         normals = scan.normals
         if normals is None or not np.isfinite(normals).all() or np.allclose(normals, 0):
-            normals = estimate_normals(points)
+            normals = estimate_point_normals(points)
         colors = scan.colors
         if scan.faces is not None and len(scan.faces) and len(points) > max_points:
             # Area-uniform samples of a mesh keep its surface evenly covered, unlike a vertex subset.
@@ -43,15 +48,15 @@ class ScanTarget:
             keep = slice(None)
         labels = scan.labels[keep] if scan.labels is not None else None
         colors = colors[keep] if colors is not None else None
-        return cls(points.astype(np.float64), _unit(normals), labels, cKDTree(points), colors)
+        return cls(points.astype(np.float64), unit_vectors(normals), labels, cKDTree(points), colors)
 
     def with_labels(self, labels: np.ndarray) -> "ScanTarget":
         return ScanTarget(self.points, self.normals, labels, self.tree, self.colors)
 
     def subset(self, keep: np.ndarray) -> "ScanTarget":
         points = self.points[keep]
-        return ScanTarget(points, self.normals[keep], None if self.labels is None else self.labels[keep], cKDTree(points),
-                          None if self.colors is None else self.colors[keep])
+        return ScanTarget(points, self.normals[keep], None if self.labels is None else self.labels[keep],
+                          cKDTree(points), None if self.colors is None else self.colors[keep])
 
     def rotated(self, rotation: np.ndarray) -> "ScanTarget":
         points = self.points @ rotation.T
@@ -61,9 +66,6 @@ class ScanTarget:
         if self.labels is None:
             return np.zeros(0, dtype=np.int64)
         return np.nonzero(self.labels == LABELS[cls])[0]
-
-    def classes_present(self, minimum: int) -> list:
-        return [c for c in CLASSES if len(self.class_points(c)) >= minimum]
 
     def class_tree(self, cls: str) -> cKDTree:
         if cls not in self.class_trees:
@@ -143,22 +145,39 @@ class ScanTarget:
         return samples, self._clipped_distance(cls, samples)
 
 
-def estimate_normals(points: np.ndarray) -> np.ndarray:
-    """Normals of a point cloud (open3d), oriented away from its centroid axis (a standing person)."""
-    import open3d as o3d
+class GarmentSamples:
+    """Per garment: scan points of its class (d = 0), free-space samples (d from the scan) and, given
+    `seen_rng`, as many samples in front of bare skin (`seen`, for the false-cloth term), drawn once.
 
-    cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points))
-    cloud.estimate_normals(o3d.geometry.KDTreeSearchParamKNN(knn=20))
-    normals = np.asarray(cloud.normals)
-    axis = points.mean(0)
-    outward = points - axis
-    outward[:, 1] = 0.0
-    flip = (normals * outward).sum(1) < 0
-    normals[flip] *= -1
-    return normals
+    The seen samples come from their own generator, so that a stage without the false-cloth term draws
+    the same surface and free-space samples as one with it."""
 
+    def __init__(self, target, cls, rng, ratio, limit=30000, seen_rng=None):
+        surface = target.class_points(cls)
+        if len(surface) > limit:
+            surface = surface[rng.choice(len(surface), limit, replace=False)]
+        self.surface = target.points[surface]
+        self.free, self.free_distance = target.free_space_samples(cls, int(len(self.surface) * ratio) + 1, rng)
+        self.seen, self.seen_distance = np.zeros((0, 3)), np.zeros(0)
+        if seen_rng is not None:
+            self.seen, self.seen_distance = target.seen_through_samples(cls, len(self.free), seen_rng)
 
-def _unit(vectors):
-    vectors = np.asarray(vectors, np.float64)
-    norm = np.linalg.norm(vectors, axis=1, keepdims=True)
-    return vectors / np.where(norm > 0, norm, 1.0)
+    def unpose(self, body, shape, pose, translation, kind):
+        """The surface, free-space and seen samples unposed."""
+        points = np.concatenate([self.surface, self.free, self.seen])
+        unposed = body.unpose_points(torch.as_tensor(points, dtype=body.dtype)[None], shape, pose, translation,
+                                     kind=kind)[0]
+        ends = np.cumsum([len(self.surface), len(self.free)])
+        return unposed[: ends[0]], unposed[ends[0] : ends[1]], unposed[ends[1] :]
+
+    def canonical_targets(self, body, shape, pose, translation, kind):
+        """All samples unposed (N, 3) float32 with the distances (N,) the garment should have there."""
+        with torch.no_grad():
+            surface, free, _ = self.unpose(body, shape, pose, translation, kind)
+        distances = torch.cat([torch.zeros(len(surface)), torch.as_tensor(self.free_distance, dtype=torch.float32)])
+        return torch.cat([surface, free]).float(), distances
+
+    def rows(self, surface: np.ndarray, free: np.ndarray, seen: np.ndarray) -> torch.Tensor:
+        """Indices into the concatenation [surface, free, seen] (as `unpose` orders them) of picked samples."""
+        return torch.as_tensor(np.concatenate([surface, len(self.surface) + free,
+                                               len(self.surface) + len(self.free) + seen]))

@@ -8,25 +8,19 @@ The finest level is then traced along the surface, from the level two above it: 
 from a point inside the shell (value < t_d) to one outside holds a finest cell the surface cuts, and from
 those cells the trace crosses every face whose corners lie on both sides of t_d. So it evaluates the corners
 of the cells marching cubes cuts and nothing else, also where the shell is several voxels thick and its
-inside holds points no cut cell has (shoes at 256^3: 221k evaluations against 322k when every neighbour of an
-inside point was evaluated, the same mesh; pants 197k against 198k). A piece of surface that crosses none of
-those coarse edges is not found: in 238 extractions of every prototype at 128^3-256^3 and 190 random codes,
-the trace gave the same faces as that growth through the inside did, which 648 extractions had checked
-against the dense grid. Marching cubes then runs over the cut cells only.
-The points go to the network in chunks of 8192, whose activations stay in cache (on a 2-core 2.0 GHz Xeon,
-0.15 M points/s in chunks of 2048-8192 against 0.12 M in chunks of 16384; pants at 256^3 on an earlier
-2-core machine: 1.3 s against 2.1 s in chunks of 131072). Marching cubes of an unsigned field at t_d > 0 gives
-a thin closed shell around the garment (paper Sec. 3.4).
+inside holds points no cut cell has. A piece of surface that crosses none of those coarse edges is not found
+(`bench/bench_extract.py` compares the result with the dense grid). Marching cubes then runs over the cut
+cells only. The points go to the network in chunks of 8192, whose activations stay in cache. Marching cubes
+of an unsigned field at t_d > 0 gives a thin closed shell around the garment (paper Sec. 3.4).
 """
 from dataclasses import dataclass
 
 import numpy as np
 import trimesh
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
 from skimage import measure
 
-from ..wardrobe.mesh_ops import compact, marching_cubes
+from ..geometry.marching_cubes import marching_cubes
+from ..geometry.mesh_ops import compact, face_components
 
 CORNERS = np.array([[i, j, k] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
 # Farthest distance, in child-cell sizes, from parent corner c to child o of a cell halved along each axis:
@@ -190,14 +184,6 @@ def _trace_surface(field, samples: _Samples, seeds, final_shape, lo, voxel, thre
     return (np.concatenate(cut) if cut else np.zeros(0, np.int64)), evaluations
 
 
-def face_components(faces: np.ndarray, n_vertices: int) -> np.ndarray:
-    """(F,) component label of each face, faces joined through shared vertices."""
-    rows = np.repeat(faces[:, 0], 2)
-    cols = faces[:, 1:].ravel()
-    graph = coo_matrix((np.ones(len(rows), np.int8), (rows, cols)), shape=(n_vertices, n_vertices))
-    return connected_components(graph, directed=False)[1][faces[:, 0]]
-
-
 def extract_mesh(field, lo, hi, threshold, resolution=256, lipschitz=1.2, chunk=8192,
                  smooth_iterations=3, keep_fraction=0.1, clip=None, child_lipschitz=None) -> ExtractedMesh:
     """Iso-surface at `threshold` of `field` (points (N, 3) float32 numpy -> distances (N,)) in box [lo, hi].
@@ -207,7 +193,7 @@ def extract_mesh(field, lo, hi, threshold, resolution=256, lipschitz=1.2, chunk=
 
     clip: the value the field saturates at (a garment's d_max). A saturated corner only says "at least clip",
     so where clip < threshold + reach no cell could be dropped and a field clipped at 1 cm (shoes) would be
-    evaluated on the whole fine grid (933k evaluations at 128^3 against 59k for an upper garment). There a
+    evaluated on the whole fine grid. There a
     cell is kept only when a cell within two of it has a corner below 0.9 clip: a surface reaches a cell
     through neighbours that it passes near corners of. Two, not one: the learned shoe field rises twice as
     fast as a distance near its surface, and with one neighbour a few cells of a 192^3 shoe were lost.
@@ -225,7 +211,8 @@ def extract_mesh(field, lo, hi, threshold, resolution=256, lipschitz=1.2, chunk=
     samples = _Samples(final_shape + 1, outside=threshold + 1.0)
     # Coarsest level: every cell.
     step = 2**levels
-    cells = np.stack(np.meshgrid(*[np.arange(int(np.ceil(final_shape[k] / step))) for k in range(3)], indexing="ij"), -1).reshape(-1, 3)
+    axes = [np.arange(int(np.ceil(final_shape[k] / step))) for k in range(3)]
+    cells = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3)
     evaluations, coarse_levels = 0, max(levels - 1, 1)  # down to two above the finest: traced from there
     for level in range(coarse_levels):
         step = 2 ** (levels - level)  # finest-grid units per cell at this level

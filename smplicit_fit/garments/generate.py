@@ -94,7 +94,8 @@ def garment_mesh(model: GarmentModel, body, shape: torch.Tensor, z, resolution: 
         extracted = extract_mesh(udf_function(model, body, shape, z, bf16), lo, hi, **settings)
         vertices, faces = extracted.vertices, extracted.faces
         if tighten and len(vertices):
-            vertices = tighten_shell(model, body, shape, z, vertices, model.threshold / 3, max_step=0.5 * level, bf16=bf16)
+            vertices = tighten_shell(model, body, shape, z, vertices, model.threshold / 3, max_step=0.5 * level,
+                                     bf16=bf16)
     if model.cls == "shoes" and len(faces):
         right_v, right_f = mirror_x(vertices, faces)
         faces = np.concatenate([faces, right_f + len(vertices)])

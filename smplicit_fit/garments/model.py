@@ -34,12 +34,14 @@ class LatentSpace:
     prototypes: dict = field(default_factory=dict)  # name -> (Z,) mean code of that training type
 
     def to_dict(self):
-        return {k: (v.tolist() if isinstance(v, np.ndarray) else {n: list(map(float, z)) for n, z in v.items()}) for k, v in vars(self).items()}
+        return {k: (v.tolist() if isinstance(v, np.ndarray) else {n: list(map(float, z)) for n, z in v.items()})
+                for k, v in vars(self).items()}
 
     @classmethod
     def from_dict(cls, data):
         arrays = {k: np.asarray(v, dtype=np.float64) for k, v in data.items() if k != "prototypes"}
-        return cls(**arrays, prototypes={n: np.asarray(z, dtype=np.float64) for n, z in data.get("prototypes", {}).items()})
+        prototypes = {n: np.asarray(z, dtype=np.float64) for n, z in data.get("prototypes", {}).items()}
+        return cls(**arrays, prototypes=prototypes)
 
     @classmethod
     def fit(cls, codes: np.ndarray, cut_dim: int, types=None):
@@ -54,7 +56,8 @@ class LatentSpace:
         if types is not None:
             for name in sorted(set(types)):
                 prototypes[name] = codes[np.asarray(types) == name].mean(0)
-        return cls(mean, covariance, vectors[:, order].T, variances[order], cut_vec[:, cut_order].T, cut_var[cut_order], prototypes)
+        return cls(mean, covariance, vectors[:, order].T, variances[order], cut_vec[:, cut_order].T, cut_var[cut_order],
+                   prototypes)
 
     @functools.cached_property
     def precision(self) -> np.ndarray:
@@ -99,7 +102,8 @@ class GarmentModel(torch.nn.Module):
         if body.name != self.body_model:
             raise InputError(
                 f"the {self.cls} garment model was trained on the {self.body_model!r} body, not {body.name!r}; "
-                f"train one for it (`smplicit-fit train {self.cls} --body SPEC --out DIR`) and pass it with --models DIR"
+                f"train one for it (`smplicit-fit train {self.cls} --body SPEC --out DIR`) "
+                "and pass it with --models DIR"
             )
 
     def box(self, body, shape: torch.Tensor):
@@ -201,7 +205,8 @@ def read_garment_models(paths) -> dict:
     models, origin = {}, {}
     for path in paths:
         if os.path.isdir(path):
-            files = [os.path.join(path, f"{cls}.pt") for cls in CLASSES if os.path.isfile(os.path.join(path, f"{cls}.pt"))]
+            files = [os.path.join(path, f"{cls}.pt") for cls in CLASSES
+                     if os.path.isfile(os.path.join(path, f"{cls}.pt"))]
             if not files:
                 raise InputError(f"{path} holds no garment model ({', '.join(c + '.pt' for c in CLASSES)})")
         elif os.path.isfile(path):

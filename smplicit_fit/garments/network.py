@@ -106,8 +106,8 @@ class GarmentDecoder(nn.Module):
 class FixedCodeDecoder:
     """Distances (N,) at points (N, 3) for the body and code it was made for (`GarmentDecoder.fixed_code_layers`).
 
-    The same products as `GarmentDecoder.forward`, about 1.5x its rate (0.15 M points/s against 0.10 M on a
-    2-core 2.0 GHz Xeon). Gradients reach the points only (a shell's tightening); fitting, which moves the
+    The same products as `GarmentDecoder.forward` at a higher rate (the code's layers folded once).
+    Gradients reach the points only (a shell's tightening); fitting, which moves the
     code, uses the decoder itself."""
 
     def __init__(self, layers):

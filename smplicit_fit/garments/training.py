@@ -207,11 +207,13 @@ def finish(trainer: Trainer, seed: int) -> GarmentModel:
     codes = trainer.codes()
     model.latent = LatentSpace.fit(codes, model.cut_dim, trainer.data.types)
     model.threshold = calibrate_threshold(trainer, codes)
-    model.config = {"recipe": asdict(trainer.recipe), "seed": seed, "iterations": trainer.iteration, "training_garments": len(codes)}
+    model.config = {"recipe": asdict(trainer.recipe), "seed": seed, "iterations": trainer.iteration,
+                    "training_garments": len(codes)}
     return model
 
 
-def calibrate_threshold(trainer: Trainer, codes: np.ndarray, quantile: float = 0.85, samples_per_garment: int = 2000) -> float:
+def calibrate_threshold(trainer: Trainer, codes: np.ndarray, quantile: float = 0.85,
+                        samples_per_garment: int = 2000) -> float:
     """t_d: the level below which the trained field puts most points of the training surfaces, so that
     marching cubes finds a closed shell around them rather than fragments."""
     import trimesh
@@ -224,13 +226,15 @@ def calibrate_threshold(trainer: Trainer, codes: np.ndarray, quantile: float = 0
             points, _ = trimesh.sample.sample_surface(mesh, samples_per_garment, seed=g)
             z = torch.as_tensor(codes[g : g + 1], dtype=torch.float32)
             bias = model.decoder.body_bias(trainer.clusters[g : g + 1].cpu())
-            predicted = model.decoder(torch.as_tensor(points, dtype=torch.float32)[None], bias, z[:, : model.cut_dim], z[:, model.cut_dim :])
+            predicted = model.decoder(torch.as_tensor(points, dtype=torch.float32)[None], bias,
+                                      z[:, : model.cut_dim], z[:, model.cut_dim :])
             values.append(predicted[0].numpy())
     return float(np.quantile(np.concatenate(values), quantile))
 
 
 @deterministic_kernels()
-def train(recipe: TrainingRecipe, data_dir: str, out_dir: str, seed: int, on_step=None, device: str = "cpu") -> GarmentModel:
+def train(recipe: TrainingRecipe, data_dir: str, out_dir: str, seed: int, on_step=None,
+          device: str = "cpu") -> GarmentModel:
     """Train (or resume from out_dir/checkpoint.pt) and write out_dir/<class>.pt, log.jsonl and loss.png."""
     cfg = recipe.train
     torch.set_num_threads(cfg.threads)

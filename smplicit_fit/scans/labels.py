@@ -8,10 +8,11 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
+from ..garment_classes import IGNORE_LABEL, LABELS
 
-LABEL_NAMES = {0: "skin", 1: "upper", 2: "pants", 3: "skirt", 4: "shoes", 5: "hair", 255: "ignore"}
+# The one label table (garment_classes.LABELS) by value, with the ignore label.
+LABEL_NAMES = {**{value: name for name, value in LABELS.items()}, IGNORE_LABEL: "ignore"}
 LABEL_IDS = {name: value for value, name in LABEL_NAMES.items()}
-IGNORE_LABEL = 255
 VALID_LABELS = np.array(sorted(LABEL_NAMES), dtype=np.int64)
 _VALID_TEXT = "{0..5, 255}"
 
@@ -30,7 +31,8 @@ def validate_labels(values, n_vertices: int, source: str) -> np.ndarray:
         raise InputError(f"{source} has shape {values.shape}: expected one label per vertex ({n_vertices})")
     if len(values) != n_vertices:
         raise InputError(
-            f"{source} has {len(values)} labels but the scan has {n_vertices} vertices: give one label per vertex, in vertex order"
+            f"{source} has {len(values)} labels but the scan has {n_vertices} vertices: "
+            "give one label per vertex, in vertex order"
         )
     if values.dtype.kind == "b" or values.dtype.kind not in "iuf":
         raise InputError(f"{source} holds {values.dtype} values: labels must be integers in {_VALID_TEXT}")
@@ -66,12 +68,16 @@ def read_labels(path, n_vertices: int) -> np.ndarray:
         elif suffix == ".txt":
             values = np.loadtxt(path, dtype=np.float64, ndmin=1, comments="#")
         else:
-            raise InputError(f"labels file {name} has extension {path.suffix!r}: use .npy or .txt (one integer per line)")
+            raise InputError(
+                f"labels file {name} has extension {path.suffix!r}: use .npy or .txt (one integer per line)"
+            )
     except InputError:
         raise
     except Exception as error:  # numpy's parse/format errors, OSError
         reason = (str(error).strip().splitlines() or [type(error).__name__])[0]
-        raise InputError(f"cannot read labels file {name} ({reason}): use .npy or .txt with one integer per line") from None
+        raise InputError(
+            f"cannot read labels file {name} ({reason}): use .npy or .txt with one integer per line"
+        ) from None
     if suffix == ".txt" and values.ndim != 1:
         raise InputError(f"labels file {name} has {values.shape[1]} columns: put one integer per line")
     return validate_labels(values, n_vertices, f"labels file {name}")

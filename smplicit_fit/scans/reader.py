@@ -10,8 +10,9 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
-from ..body.frames import AXES, up_axis_rotation
 from ..errors import InputError
+from ..geometry.normals import unit_vectors
+from ..geometry.transforms import AXES, apply_transform, up_axis_rotation
 from .labels import read_labels, validate_labels
 from .subsample import subsample_indices
 from .units import UNIT_SCALE, check_height, detect_units, detect_up, validate_units
@@ -45,8 +46,7 @@ class Scan:
 
     def in_source_frame(self, points: np.ndarray) -> np.ndarray:
         """Canonical points (M, 3) expressed in the file's frame and units (M, 3)."""
-        points = np.asarray(points, dtype=np.float64)
-        return points @ self.to_source[:3, :3].T + self.to_source[:3, 3]
+        return apply_transform(self.to_source, np.asarray(points, dtype=np.float64))
 
 
 @dataclass
@@ -85,7 +85,9 @@ def read_scan(path, labels=None, up=None, units=None, seed: int = 0, max_points:
         raise InputError(f"{name} has no vertices: is it a mesh or point cloud?")
     bad = ~np.isfinite(vertices).all(axis=1)
     if bad.any():
-        raise InputError(f"{name} has {int(bad.sum())} of {n} vertices with NaN/inf coordinates: remove them and re-export")
+        raise InputError(
+            f"{name} has {int(bad.sum())} of {n} vertices with NaN/inf coordinates: remove them and re-export"
+        )
     if n < MIN_POINTS:
         raise InputError(f"{name}: too few points ({n}) for a body scan; need at least {MIN_POINTS}")
     if faces is not None and len(faces) and (faces.min() < 0 or faces.max() >= n):
@@ -111,7 +113,7 @@ def read_scan(path, labels=None, up=None, units=None, seed: int = 0, max_points:
     if faces is not None:
         centroid, normals = _mesh_centroid_and_normals(vertices, faces)
     elif normals is not None:
-        normals = _normalised(normals)
+        normals = unit_vectors(normals)
     if up is None:
         up, note = detect_up(vertices, centroid)
         notes.append(note)
@@ -157,7 +159,9 @@ def _load(path: Path) -> _Raw:
         raise InputError(f"scan file {path} not found: check the path")
     suffix = path.suffix.lower()
     if suffix not in SCAN_EXTENSIONS:
-        raise InputError(f"{name}: unsupported scan format {path.suffix or '(no extension)'!r}; use .ply, .obj, .off or .stl")
+        raise InputError(
+            f"{name}: unsupported scan format {path.suffix or '(no extension)'!r}; use .ply, .obj, .off or .stl"
+        )
     if path.stat().st_size == 0:
         raise InputError(f"{name} is empty (0 bytes): re-export the scan")
     # process=False keeps every vertex, in file order, so labels stay aligned. fix_texture=False stops
@@ -271,7 +275,8 @@ def _concatenate(parts: list[_Raw]) -> _Raw:
     shared = all(p.vertices.shape == first.vertices.shape and np.array_equal(p.vertices, first.vertices) for p in parts)
     if shared:
         faces = [p.faces for p in parts if p.faces is not None]
-        return _Raw(first.vertices, np.concatenate(faces) if faces else None, first.colors, first.normals, first.labels, [])
+        return _Raw(first.vertices, np.concatenate(faces) if faces else None, first.colors, first.normals,
+                    first.labels, [])
     vertices = np.concatenate([p.vertices for p in parts])
     notes = [f"the file holds {len(parts)} separate meshes/point clouds: read as one scan"]
     faces = None
@@ -307,12 +312,4 @@ def _mesh_centroid_and_normals(vertices: np.ndarray, faces: np.ndarray) -> tuple
     summed = np.column_stack(
         [sum(np.bincount(index, weights=cross[k], minlength=n) for index in corners) for k in range(3)]
     )
-    return centroid, _normalised(summed)
-
-
-def _normalised(vectors: np.ndarray) -> np.ndarray:
-    """Rows scaled to unit length; zero (or non-finite) rows become zero."""
-    vectors = np.asarray(vectors, dtype=np.float64)
-    length = np.linalg.norm(vectors, axis=1, keepdims=True)
-    ok = np.isfinite(length) & (length > 1e-12)
-    return np.where(ok, vectors / np.where(ok, length, 1.0), 0.0)
+    return centroid, unit_vectors(summed)

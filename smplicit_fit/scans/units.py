@@ -43,8 +43,9 @@ def check_height(height: float, units: str, name: str) -> None:
         return
     size = "small" if metres < MIN_HEIGHT_M else "large"
     raise InputError(
-        f"{name} is {metres:.3g} m tall read as {UNIT_NAMES[units]} ({height:.4g} in the file): too {size} for a person "
-        f"({MIN_HEIGHT_M:g}-{MAX_HEIGHT_M:g} m); pass the right --units, or crop the scan to the person"
+        f"{name} is {metres:.3g} m tall read as {UNIT_NAMES[units]} ({height:.4g} in the file): "
+        f"too {size} for a person ({MIN_HEIGHT_M:g}-{MAX_HEIGHT_M:g} m); pass the right --units, "
+        "or crop the scan to the person"
     )
 
 

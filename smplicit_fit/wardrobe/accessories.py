@@ -10,10 +10,11 @@ import numpy as np
 import trimesh
 
 from ..body import PART_INDEX
+from ..geometry.distance import MeshDistance
+from ..geometry.marching_cubes import marching_cubes
 from .body_context import BodyContext
-from .fields import MeshDistance, smooth_max, smoothstep
+from .fields import smooth_max, smoothstep
 from .garment import Garment, finish_surface, params_dict, wrinkle_field
-from .mesh_ops import marching_cubes
 
 POSE = "t_pose"
 SHOE_VOXEL = 0.005
@@ -38,7 +39,10 @@ class HairParams:
     lift: float = 0.0  # 0 lying on the skin ... 1 lying over a loose garment (the falling part)
 
 
-SHOE_TYPES = {"sneaker": dict(height=(0.0, 0.35), throat=(0.5, 1.0)), "boot": dict(height=(0.65, 1.0), throat=(0.0, 0.3))}
+SHOE_TYPES = {
+    "sneaker": dict(height=(0.0, 0.35), throat=(0.5, 1.0)),
+    "boot": dict(height=(0.65, 1.0), throat=(0.0, 0.3)),
+}
 HAIR_TYPES = {"short": dict(length=(0.0, 0.3)), "long": dict(length=(0.6, 1.0))}
 
 
@@ -100,7 +104,8 @@ def build_shoe(ctx: BodyContext, params: ShoeParams, type_name: str) -> Garment:
     # The throat: the opening dips towards the toes over the instep.
     instep = lm.floor_y + 0.05
     collar_line = collar - params.throat * smoothstep(0.3, 0.62, along) * max(collar - instep, 0.0)
-    keep = smooth_max(collar_line - vertices[:, 1], along - 0.72, 0.02) if params.throat > 0 else collar_line - vertices[:, 1]
+    keep = (smooth_max(collar_line - vertices[:, 1], along - 0.72, 0.02) if params.throat > 0
+            else collar_line - vertices[:, 1])
     vertices, faces = finish_surface(vertices, faces, keep, smooth_iterations=3)
     return Garment("shoes", type_name, params_dict(params), vertices, faces, pose=POSE)
 
@@ -138,7 +143,8 @@ def build_hair(ctx: BodyContext, params: HairParams, type_name: str) -> Garment:
         np.maximum(vy - hairline_y, head_mid_z - 0.01 - vz),  # the face stays free below the hairline
         np.maximum(vy - nape_y, head_mid_z - 0.03 - vz),  # below the nape, hair only falls behind
         vy - end_y - 0.06 * params.length * (vx / 0.15) ** 2,  # the ends curve up at the sides
-        0.1 + 0.07 * params.volume - np.abs(vx) + 0.2 * smoothstep(nape_y - 0.02, nape_y + 0.03, vy),  # width of the fall
+        # width of the fall
+        0.1 + 0.07 * params.volume - np.abs(vx) + 0.2 * smoothstep(nape_y - 0.02, nape_y + 0.03, vy),
     ]
     keep = np.min(np.stack(keeps), axis=0)
     vertices, faces = finish_surface(vertices, faces, keep, smooth_iterations=3)

@@ -7,7 +7,8 @@ from scipy.spatial import cKDTree
 
 from ..body import JOINT_INDEX, PART_INDEX, BodyModel
 from ..body.parts import ARM_PARTS_L, ARM_PARTS_R
-from .fields import Grid, MeshDistance, narrow_band_sdf
+from ..geometry.distance import MeshDistance
+from .fields import Grid, narrow_band_sdf
 
 ARM_PARTS = ARM_PARTS_L + ARM_PARTS_R
 

@@ -74,7 +74,8 @@ def make_garment(ctx: BodyContext, job: GarmentJob, seed: int):
 
 def sample_arrays(ctx: BodyContext, garment: Garment, rng, n_points=SAMPLE_POINTS, boundary_share=0.0) -> dict:
     lo, hi = catalog.region_box(ctx, garment.cls)
-    points, distance = samples.distance_samples(garment, n_points, rng, box=(lo, hi), body_vertices=ctx.vertices[garment.pose],
+    points, distance = samples.distance_samples(garment, n_points, rng, box=(lo, hi),
+                                                body_vertices=ctx.vertices[garment.pose],
                                                 boundary_share=boundary_share)
     covered = samples.coverage(ctx, garment)
     occlusion = samples.occlusion_image(ctx, covered)
@@ -154,8 +155,8 @@ def plan(n: int, classes, garments_per_body: int):
 
 
 def generate_garments(
-    out_dir, n, classes, seed=0, jobs=2, garments_per_body=8, n_points=SAMPLE_POINTS, body_spec="anny", on_progress=None,
-    boundary_share=0.0, boundary_types=(),
+    out_dir, n, classes, seed=0, jobs=2, garments_per_body=8, n_points=SAMPLE_POINTS, body_spec="anny",
+    on_progress=None, boundary_share=0.0, boundary_types=(),
 ):
     """Write n garment samples under out_dir/<class>/ and an index.json; returns the index entries.
 
@@ -166,7 +167,8 @@ def generate_garments(
             raise ValueError(f"unknown garment class {cls!r}; expected some of {list(catalog.CATALOG)}")
         os.makedirs(os.path.join(out_dir, cls), exist_ok=True)
     boundary_types = tuple(boundary_types)
-    tasks = [(body_spec, seed, b, js, out_dir, n_points, boundary_share, boundary_types) for b, js in sorted(plan(n, classes, garments_per_body).items())]
+    tasks = [(body_spec, seed, b, js, out_dir, n_points, boundary_share, boundary_types)
+             for b, js in sorted(plan(n, classes, garments_per_body).items())]
     entries = []
     for result in parallel_map(_work_on_body, tasks, jobs):
         entries.extend(result)
@@ -175,5 +177,6 @@ def generate_garments(
     entries.sort(key=lambda e: e["index"])
     with open(os.path.join(out_dir, "index.json"), "w") as handle:
         json.dump({"seed": seed, "classes": list(classes), "garments_per_body": garments_per_body,
-                   "boundary_share": boundary_share, "boundary_types": list(boundary_types), "samples": entries}, handle, indent=1)
+                   "boundary_share": boundary_share, "boundary_types": list(boundary_types), "samples": entries},
+                  handle, indent=1)
     return entries

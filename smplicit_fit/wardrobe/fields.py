@@ -7,8 +7,9 @@ the levels garments use; far from the body a coarse, interpolated value keeps th
 from dataclasses import dataclass
 
 import numpy as np
-import open3d as o3d
 from scipy.ndimage import map_coordinates
+
+from ..geometry.distance import MeshDistance
 
 
 @dataclass
@@ -45,37 +46,6 @@ def grid_shape(lo, hi, voxel):
     return tuple(int(np.ceil((hi[k] - lo[k]) / voxel)) + 1 for k in range(3))
 
 
-class MeshDistance:
-    """Signed/unsigned distances to one triangle mesh (open3d's BVH); the sign from ray parity, so the
-    mesh must be closed for `signed`."""
-
-    def __init__(self, vertices: np.ndarray, faces: np.ndarray):
-        self.scene = o3d.t.geometry.RaycastingScene()
-        self.scene.add_triangles(
-            o3d.core.Tensor(np.ascontiguousarray(vertices, dtype=np.float32)),
-            o3d.core.Tensor(np.ascontiguousarray(faces, dtype=np.uint32)),
-        )
-
-    def unsigned(self, points: np.ndarray) -> np.ndarray:
-        query = o3d.core.Tensor(np.ascontiguousarray(points, dtype=np.float32))
-        return self.scene.compute_distance(query).numpy()
-
-    def inside(self, points: np.ndarray) -> np.ndarray:
-        query = o3d.core.Tensor(np.ascontiguousarray(points, dtype=np.float32))
-        return self.scene.compute_occupancy(query).numpy() > 0.5
-
-    def signed(self, points: np.ndarray) -> np.ndarray:
-        """Negative inside."""
-        distance = self.unsigned(points)
-        return np.where(self.inside(points), -distance, distance)
-
-    def closest(self, points: np.ndarray):
-        """Closest surface points (N, 3) and triangle ids (N,)."""
-        query = o3d.core.Tensor(np.ascontiguousarray(points, dtype=np.float32))
-        result = self.scene.compute_closest_points(query)
-        return result["points"].numpy(), result["primitive_ids"].numpy()
-
-
 def narrow_band_sdf(distance: MeshDistance, lo, hi, voxel, band=(-0.02, 0.11), coarse_factor=3, shape=None) -> Grid:
     """Signed distance on a grid, exact within `band` (metres) and interpolated from a coarse grid elsewhere.
 
@@ -97,14 +67,6 @@ def narrow_band_sdf(distance: MeshDistance, lo, hi, voxel, band=(-0.02, 0.11), c
     exact = distance.unsigned(fine_points[near])
     values[near] = np.where(inside[near], -exact, exact)
     return Grid(values.reshape(shape).astype(np.float32), lo, voxel)
-
-
-def convex_hull_sdf(points: np.ndarray, query: np.ndarray) -> np.ndarray:
-    """Signed distance (negative inside) from query points (N, 3) to the convex hull of `points` (M, 3)."""
-    import trimesh
-
-    hull = trimesh.convex.convex_hull(points)
-    return MeshDistance(hull.vertices, hull.faces).signed(query)
 
 
 def smooth_min(a, b, radius):

@@ -4,7 +4,8 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from ..garment_classes import CANONICAL_POSE, CLASSES, D_MAX  # noqa: F401  (re-exported for the wardrobe)
-from . import mesh_ops
+from ..geometry import mesh_ops
+
 # Boundary loops each garment type must have (its topology), by (class, type).
 EXPECTED_LOOPS = {
     ("upper", "tank"): 4,  # neck, hem, two armholes

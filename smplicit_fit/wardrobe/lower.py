@@ -12,10 +12,11 @@ from scipy.spatial import cKDTree
 
 from ..body import PART_INDEX
 from ..body.parts import LEG_PARTS_L, LEG_PARTS_R
+from ..geometry.distance import MeshDistance
+from ..geometry.marching_cubes import marching_cubes
 from .body_context import BodyContext
-from .fields import MeshDistance, narrow_band_sdf, smoothstep
+from .fields import narrow_band_sdf, smoothstep
 from .garment import Garment, finish_surface, params_dict, wrinkle_field
-from .mesh_ops import marching_cubes
 
 VOXEL = 0.01
 POSE = "a_star"
@@ -41,7 +42,9 @@ class SkirtParams:
     wrinkle_seed: int
 
 
-PANTS_TYPES = {"shorts": dict(length=(0.0, 0.4)), "capri": dict(length=(0.4, 0.75)), "trousers": dict(length=(0.75, 1.0))}
+PANTS_TYPES = {
+    "shorts": dict(length=(0.0, 0.4)), "capri": dict(length=(0.4, 0.75)), "trousers": dict(length=(0.75, 1.0))
+}
 SKIRT_TYPES = {
     "mini": dict(length=(0.0, 0.35), flare=(0.0, 0.6)),
     "midi": dict(length=(0.35, 0.65), flare=(0.0, 0.6)),

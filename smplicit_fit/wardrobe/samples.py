@@ -4,10 +4,10 @@ import open3d as o3d
 import trimesh
 
 from ..body import occlusion_map
+from ..geometry.distance import MeshDistance
+from ..geometry.mesh_ops import boundary_edges
 from .body_context import BodyContext
-from .fields import MeshDistance
 from .garment import D_MAX, Garment
-from .mesh_ops import boundary_edges
 
 OCCLUSION_SIZE = 128
 # Shares of the distance samples: uniform in the class's region box, near the garment (wide), near the
@@ -58,13 +58,16 @@ def distance_samples(garment: Garment, count: int, rng: np.random.Generator, box
         n_tight, n_body = n_tight + n_body, 0
     scale = min(1.0, d_max / 0.1)  # shoes: a narrower band, matching their smaller d_max
     uniform = lo + (hi - lo) * rng.random((n_uniform, 3))
-    wide = surface_points(garment.vertices, garment.faces, n_wide, rng) + rng.normal(0, NEAR_SIGMA["wide"] * scale, (n_wide, 3))
-    tight = surface_points(garment.vertices, garment.faces, n_tight, rng) + rng.normal(0, NEAR_SIGMA["tight"] * scale, (n_tight, 3))
+    wide = (surface_points(garment.vertices, garment.faces, n_wide, rng)
+            + rng.normal(0, NEAR_SIGMA["wide"] * scale, (n_wide, 3)))
+    tight = (surface_points(garment.vertices, garment.faces, n_tight, rng)
+             + rng.normal(0, NEAR_SIGMA["tight"] * scale, (n_tight, 3)))
     parts = [uniform, wide, tight]
     if n_body:
         inside = np.all((body_vertices > lo) & (body_vertices < hi), axis=1)
         anchors = body_vertices[inside] if inside.any() else body_vertices
-        parts.append(anchors[rng.integers(0, len(anchors), n_body)] + rng.normal(0, NEAR_SIGMA["body"] * scale, (n_body, 3)))
+        parts.append(anchors[rng.integers(0, len(anchors), n_body)]
+                     + rng.normal(0, NEAR_SIGMA["body"] * scale, (n_body, 3)))
     if n_boundary:
         edge = boundary_points(garment.vertices, garment.faces, n_boundary, rng)
         parts.append(edge + rng.normal(0, NEAR_SIGMA["boundary"] * scale, (n_boundary, 3)))
@@ -103,7 +106,3 @@ def quantise(points, lo, hi):
     """uint16 coordinates within the box: 0.03 mm steps over 2 m, half the bytes of float32."""
     scaled = (points - lo) / (hi - lo)
     return np.round(np.clip(scaled, 0, 1) * 65535).astype(np.uint16)
-
-
-def dequantise(codes, lo, hi):
-    return lo + (hi - lo) * (codes.astype(np.float64) / 65535.0)

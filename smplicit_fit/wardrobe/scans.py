@@ -106,7 +106,8 @@ def sample_outfit(ctx: BodyContext, rng, options: ScanOptions) -> list:
         if len(outfit) > 1 and outfit[1].type == "jacket":  # the jacket stays outside the lower garment
             jacket = outfit[1]
             outfit[1] = catalog.build_from_params(
-                ctx, "upper", "jacket", dict(jacket.params, loose=min(1.0, max(jacket.params["loose"], lower.params["loose"] + 0.25)))
+                ctx, "upper", "jacket",
+                dict(jacket.params, loose=min(1.0, max(jacket.params["loose"], lower.params["loose"] + 0.25))),
             )
     outfit.append(lower)
     if rng.random() < options.shoes_probability:
@@ -117,7 +118,8 @@ def sample_outfit(ctx: BodyContext, rng, options: ScanOptions) -> list:
         if hair is not None:
             # Falling hair lies over the outermost upper garment.
             loosest = max([g.params["loose"] for g in outfit if g is not None and g.cls == "upper"], default=0.0)
-            outfit.append(catalog.build_from_params(ctx, "hair", hair.type, dict(hair.params, lift=min(1.0, loosest + 0.1))))
+            outfit.append(catalog.build_from_params(ctx, "hair", hair.type,
+                                                    dict(hair.params, lift=min(1.0, loosest + 0.1))))
     return [g for g in outfit if g is not None]
 
 
@@ -137,10 +139,12 @@ def _layer(ctx: BodyContext, upper_garment: Garment, lower_garment: Garment, tuc
         hem = float(grid[np.argmin(np.abs(heights - (waist_y - 0.05)))])
         upper_garment = catalog.build_from_params(ctx, "upper", upper_garment.type, dict(upper_garment.params, hem=hem))
         loose = min(1.0, max(lower_garment.params["loose"], upper_garment.params["loose"] + 0.2))
-        lower_garment = catalog.build_from_params(ctx, lower_garment.cls, lower_garment.type, dict(lower_garment.params, loose=loose))
+        lower_garment = catalog.build_from_params(ctx, lower_garment.cls, lower_garment.type,
+                                                  dict(lower_garment.params, loose=loose))
     else:
         loose = min(1.0, max(upper_garment.params["loose"], lower_garment.params["loose"] + 0.2))
-        upper_garment = catalog.build_from_params(ctx, "upper", upper_garment.type, dict(upper_garment.params, loose=loose))
+        upper_garment = catalog.build_from_params(ctx, "upper", upper_garment.type,
+                                                  dict(upper_garment.params, loose=loose))
     return upper_garment, lower_garment
 
 
@@ -174,7 +178,8 @@ def visible_points(meshes, options: ScanOptions, rng):
     k = np.arange(options.views) + 0.5
     elevation = np.arcsin(np.clip(1 - 2 * k / options.views, -1, 1)) * 0.8
     azimuth = np.pi * (1 + 5**0.5) * k + rng.uniform(0, 2 * np.pi)
-    directions = np.stack([np.cos(elevation) * np.sin(azimuth), np.sin(elevation), np.cos(elevation) * np.cos(azimuth)], 1)
+    directions = np.stack([np.cos(elevation) * np.sin(azimuth), np.sin(elevation),
+                           np.cos(elevation) * np.cos(azimuth)], 1)
     grid = np.arange(-radius, radius, options.ray_spacing)
     gu, gv = np.meshgrid(grid, grid)
     gu, gv = gu.ravel(), gv.ravel()

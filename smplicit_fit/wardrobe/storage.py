@@ -28,7 +28,3 @@ def text_array(value) -> np.ndarray:
 def read_npz(path) -> dict:
     with np.load(path, allow_pickle=False) as archive:
         return {key: archive[key] for key in archive.files}
-
-
-def read_json_field(arrays: dict, key: str):
-    return json.loads(str(arrays[key]))

@@ -10,10 +10,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..body import PART_INDEX
+from ..geometry.distance import MeshDistance
+from ..geometry.marching_cubes import marching_cubes
 from .body_context import ARM_PARTS, BodyContext
-from .fields import MeshDistance, narrow_band_sdf, smooth_max, smoothstep
+from .fields import narrow_band_sdf, smooth_max, smoothstep
 from .garment import Garment, finish_surface, params_dict, wrinkle_field
-from .mesh_ops import marching_cubes
 
 VOXEL = 0.01
 
@@ -33,11 +34,14 @@ class UpperParams:
 
 
 TYPE_RANGES = {
-    "tank": dict(sleeve=(0, 0), hem=(0.0, 0.7), neck_depth=(0.3, 1), neck_width=(0.4, 1), loose=(0, 0.6), armhole=(0.2, 1)),
+    "tank": dict(sleeve=(0, 0), hem=(0.0, 0.7), neck_depth=(0.3, 1), neck_width=(0.4, 1), loose=(0, 0.6),
+                 armhole=(0.2, 1)),
     "tshirt": dict(sleeve=(0.12, 0.45), hem=(0.0, 0.75), neck_depth=(0, 0.5), neck_width=(0, 0.5), loose=(0, 0.85)),
     "longsleeve": dict(sleeve=(0.8, 1), hem=(0.3, 0.8), neck_depth=(0, 0.4), neck_width=(0, 0.4), loose=(0, 0.6)),
-    "hoodie": dict(sleeve=(0.85, 1), hem=(0.45, 0.85), neck_depth=(0, 0.2), neck_width=(0, 0.3), loose=(0.4, 1), hood=(1, 1)),
-    "jacket": dict(sleeve=(0.8, 1), hem=(0.45, 0.95), neck_depth=(0.2, 0.6), neck_width=(0.2, 0.6), loose=(0.35, 0.9), open_front=(0.3, 1)),
+    "hoodie": dict(sleeve=(0.85, 1), hem=(0.45, 0.85), neck_depth=(0, 0.2), neck_width=(0, 0.3), loose=(0.4, 1),
+                   hood=(1, 1)),
+    "jacket": dict(sleeve=(0.8, 1), hem=(0.45, 0.95), neck_depth=(0.2, 0.6), neck_width=(0.2, 0.6), loose=(0.35, 0.9),
+                   open_front=(0.3, 1)),
 }
 
 

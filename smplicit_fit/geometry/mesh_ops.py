@@ -1,22 +1,12 @@
-"""Surface operations for building garments: cutting along a scalar field, cleaning, smoothing, topology.
+"""Triangle-mesh operations: cutting along a scalar field, cleaning, smoothing, components, topology.
 
 A garment's openings (neck, hem, cuffs, front) are exact isolines of smooth fields, so its boundary
 loops are clean and their number is its topology.
 """
 import numpy as np
 import trimesh
-from skimage import measure
-
-
-def marching_cubes(values: np.ndarray, lo: np.ndarray, voxel: float, level: float = 0.0, mask=None):
-    """Iso-surface (vertices (V, 3) in world units, faces (F, 3)) of a grid; empty arrays if it has none.
-
-    mask: skimage's, the cells to march (a cell named by its highest corner)."""
-    if not (values.min() < level < values.max()) or (mask is not None and not mask.any()):
-        return np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64)
-    verts, faces, _, _ = measure.marching_cubes(values, level=level, spacing=(voxel,) * 3, allow_degenerate=False,
-                                                mask=mask)
-    return verts + np.asarray(lo), faces.astype(np.int64)
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
 
 
 def cut_by_field(vertices: np.ndarray, faces: np.ndarray, keep: np.ndarray):
@@ -147,3 +137,11 @@ def weld_slivers(vertices, faces, tolerance=5e-4):
     mesh.remove_non_manifold_edges()
     mesh.remove_unreferenced_vertices()
     return np.asarray(mesh.vertices), np.asarray(mesh.triangles, dtype=np.int64)
+
+
+def face_components(faces: np.ndarray, n_vertices: int) -> np.ndarray:
+    """(F,) component label of each face, faces joined through shared vertices."""
+    rows = np.repeat(faces[:, 0], 2)
+    cols = faces[:, 1:].ravel()
+    graph = coo_matrix((np.ones(len(rows), np.int8), (rows, cols)), shape=(n_vertices, n_vertices))
+    return connected_components(graph, directed=False)[1][faces[:, 0]]

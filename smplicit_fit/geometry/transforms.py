@@ -1,14 +1,15 @@
-"""The library's one canonical frame, and the conversions at its edges.
+"""Rotations and rigid transforms, and the library's one canonical frame.
 
 Canonical frame (every array the library hands out): metres, y up, the body facing +z, its left side
 towards +x. This is the frame of SMPL-family files, so they need no conversion; Anny is built z-up
-facing -y and is rotated once, inside its body model.
+facing -y and is rotated once, inside its body model. A scan's own frame is reached by one 4x4 similarity
+transform (`Scan.to_source`), applied with `apply_transform` at the edges only.
 """
 import numpy as np
 import torch
 
-# Anny (x, y, z) -> canonical (x, z, -y): a rotation of -90 degrees about x.
-ANNY_TO_CANONICAL = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
+# A half turn about x: a person upside down in the frame (y and z negated).
+HALF_TURN_X = np.diag([1.0, -1.0, -1.0])
 
 AXES = {"+x": (0, 1.0), "-x": (0, -1.0), "+y": (1, 1.0), "-y": (1, -1.0), "+z": (2, 1.0), "-z": (2, -1.0)}
 
@@ -61,3 +62,17 @@ def rotation_between_torch(a: torch.Tensor, b: torch.Tensor, eps: float = 1e-9) 
     )
     eye = torch.eye(3, dtype=a.dtype, device=a.device).expand(vx.shape)
     return eye + vx + vx @ vx / (1.0 + c)[..., None, None].clamp_min(eps)
+
+
+def apply_transform(matrix: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Points (N, 3) through a 4x4 homogeneous transform (rotation, scale, translation)."""
+    matrix = np.asarray(matrix, np.float64)
+    return np.asarray(points) @ matrix[:3, :3].T + matrix[:3, 3]
+
+
+def homogeneous(rotation: np.ndarray, translation=(0.0, 0.0, 0.0)) -> np.ndarray:
+    """The 4x4 transform of a 3x3 rotation (or rotation-and-scale) and a translation (3,)."""
+    matrix = np.eye(4)
+    matrix[:3, :3] = rotation
+    matrix[:3, 3] = translation
+    return matrix
