@@ -4,6 +4,7 @@ from typing import NamedTuple
 import numpy as np
 import torch
 
+from ..geometry.transforms import compose_affine, invert_affine
 from . import skinning
 from .joints import FITTING_JOINTS, JOINT_INDEX
 from .prior import PosePrior
@@ -125,7 +126,7 @@ class BodyModel(torch.nn.Module):
     def _canonical_to_posed(self, shape, pose, transl, kind, posed=None, canonical=None):
         canonical = self.canonical_output(shape, kind) if canonical is None else canonical
         posed = self.forward(shape, pose, transl) if posed is None else posed
-        maps = skinning.compose_affine(posed.transforms, skinning.invert_affine(canonical.transforms))
+        maps = compose_affine(posed.transforms, invert_affine(canonical.transforms))
         return canonical, posed, maps
 
     def pose_maps(self, shape, pose, transl=None, kind: str = "t_pose"):

@@ -7,6 +7,8 @@ import torch
 import trimesh
 from scipy.spatial import cKDTree
 
+from ..geometry.transforms import apply_affine, invert_affine
+
 # An edge that the nearest body vertices' maps stretch past SEAM_STRETCH times its canonical length has its
 # ends on different limbs (skin itself stretches less): there a surface posed that way would tear, and the
 # maps are averaged over the surface out to SEAM_BLEND_RADIUS from such edges.
@@ -20,22 +22,6 @@ def nearest_vertices(vertices: torch.Tensor, points: torch.Tensor) -> torch.Tens
     for verts, pts in zip(vertices.detach().cpu().numpy(), points.detach().cpu().numpy()):
         out.append(cKDTree(verts, leafsize=16).query(pts, workers=-1)[1])
     return torch.as_tensor(np.stack(out), dtype=torch.long, device=points.device)
-
-
-def invert_affine(transforms: torch.Tensor) -> torch.Tensor:
-    """Inverse of affine maps (..., 3, 4); blended skinning transforms are not rigid, so a full inverse."""
-    linear_inv = torch.linalg.inv(transforms[..., :3])
-    return torch.cat([linear_inv, -(linear_inv @ transforms[..., 3:])], dim=-1)
-
-
-def compose_affine(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
-    """a after b, both (..., 3, 4)."""
-    return torch.cat([a[..., :3] @ b[..., :3], a[..., :3] @ b[..., 3:] + a[..., 3:]], dim=-1)
-
-
-def apply_affine(transforms: torch.Tensor, points: torch.Tensor) -> torch.Tensor:
-    """Apply per-point maps (..., 3, 4) to points (..., 3): tensors, or numpy arrays alike."""
-    return (transforms[..., :3] @ points[..., None])[..., 0] + transforms[..., 3]
 
 
 def gather_vertex_transforms(transforms: torch.Tensor, index: torch.Tensor) -> torch.Tensor:

@@ -5,7 +5,7 @@ import numpy as np
 import torch
 from torch.nn.utils import parametrize
 
-from ..body import skinning
+from ..geometry.transforms import apply_affine
 from .extract import CHILD_LIPSCHITZ, extract_mesh
 from .model import GarmentModel
 from .network import FixedCodeDecoder
@@ -113,7 +113,7 @@ def garment_pose_maps(model: GarmentModel, body, mesh: GarmentMesh, shape, pose,
 
 def pose_mesh(model: GarmentModel, body, mesh: GarmentMesh, shape, pose, transl=None) -> GarmentMesh:
     """The garment in `pose`: each vertex moved by its map from `garment_pose_maps`."""
-    posed = skinning.apply_affine(garment_pose_maps(model, body, mesh, shape, pose, transl), mesh.vertices)
+    posed = apply_affine(garment_pose_maps(model, body, mesh, shape, pose, transl), mesh.vertices)
     return GarmentMesh(mesh.cls, posed, mesh.faces, mesh.evaluations, mesh.components)
 
 

@@ -70,9 +70,31 @@ def apply_transform(matrix: np.ndarray, points: np.ndarray) -> np.ndarray:
     return np.asarray(points) @ matrix[:3, :3].T + matrix[:3, 3]
 
 
+def rotate_about(points, rotation, centre):
+    """Points (..., 3) turned by a 3x3 rotation about `centre` (3,): R (p - c) + c; numpy arrays or tensors."""
+    return (points - centre) @ rotation.T + centre
+
+
 def homogeneous(rotation: np.ndarray, translation=(0.0, 0.0, 0.0)) -> np.ndarray:
     """The 4x4 transform of a 3x3 rotation (or rotation-and-scale) and a translation (3,)."""
     matrix = np.eye(4)
     matrix[:3, :3] = rotation
     matrix[:3, 3] = translation
     return matrix
+
+
+# Affine maps as (..., 3, 4) [linear | translation], torch tensors (apply_affine takes numpy arrays too).
+def invert_affine(transforms: torch.Tensor) -> torch.Tensor:
+    """Inverse of affine maps (..., 3, 4); blended skinning transforms are not rigid, so a full inverse."""
+    linear_inv = torch.linalg.inv(transforms[..., :3])
+    return torch.cat([linear_inv, -(linear_inv @ transforms[..., 3:])], dim=-1)
+
+
+def compose_affine(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
+    """a after b, both (..., 3, 4)."""
+    return torch.cat([a[..., :3] @ b[..., :3], a[..., :3] @ b[..., 3:] + a[..., 3:]], dim=-1)
+
+
+def apply_affine(transforms: torch.Tensor, points: torch.Tensor) -> torch.Tensor:
+    """Apply per-point maps (..., 3, 4) to points (..., 3): tensors, or numpy arrays alike."""
+    return (transforms[..., :3] @ points[..., None])[..., 0] + transforms[..., 3]

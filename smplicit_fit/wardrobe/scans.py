@@ -14,8 +14,9 @@ import torch
 import trimesh
 from scipy.spatial import cKDTree
 
-from ..body import JOINT_INDEX, skinning
+from ..body import JOINT_INDEX
 from ..garment_classes import LABELS
+from ..geometry.transforms import apply_affine
 from . import catalog
 from .bodies import sample_shape
 from .body_context import BodyContext
@@ -157,7 +158,7 @@ def mirrored_shoe(shoe: Garment) -> Garment:
 def pose_garment(body, shape, pose, garment: Garment) -> Garment:
     """The garment posed as the garment models pose theirs: its seams between limbs blended, not torn."""
     maps = body.surface_pose_maps(garment.vertices, garment.faces, shape, pose, kind=garment.pose)
-    posed = skinning.apply_affine(maps, garment.vertices)
+    posed = apply_affine(maps, garment.vertices)
     return Garment(garment.cls, garment.type, garment.params, posed, garment.faces, "posed")
 
 

@@ -8,6 +8,7 @@ import torch
 from scipy.spatial.transform import Rotation
 
 from ...body import FITTING_JOINTS
+from ...geometry.transforms import rotate_about
 from .. import losses
 from ..fit_run import FitRun
 from ..optimise import optimise, show_iterations
@@ -87,5 +88,5 @@ def turn_round(params) -> None:
         rotation = turn * Rotation.from_rotvec(params.orientation[0].numpy())
         params.orientation.copy_(torch.as_tensor(rotation.as_rotvec(), dtype=params.orientation.dtype)[None])
         half = torch.as_tensor(turn.as_matrix(), dtype=params.translation.dtype)
-        params.translation.copy_(((params.translation[0] - pelvis) @ half.T + pelvis)[None])
+        params.translation.copy_(rotate_about(params.translation[0], half, pelvis)[None])
         params.body_pose.copy_(mirror_pose(params.pose())[:, 1:])
