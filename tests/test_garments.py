@@ -20,9 +20,6 @@ SHELL_GENUS = {
     "pants": {"shorts": 2, "capri": 2, "trousers": 2},
     "skirt": {"mini": 1, "midi": 1, "long": 1, "flared": 1},
 }
-# The shipped upper model closes the open jacket's front (genus 3, like a T-shirt): a known shortfall,
-# tested on its own below so that the day it is fixed the suite says so.
-KNOWN_GAPS = {("upper", "jacket")}
 
 
 
@@ -331,7 +328,7 @@ def test_shipped_weights_load_and_prototypes_have_their_topology(anny_body, cls)
     for name, z in model.latent.prototypes.items():
         mesh = garment_mesh(model, anny_body, shape, torch.as_tensor(z), resolution=128)
         assert len(mesh.faces) > 500, name
-        if name in expected and (cls, name) not in KNOWN_GAPS:
+        if name in expected:
             genus = shell_genus(mesh.vertices, mesh.faces)
             assert genus == expected[name], f"{cls}/{name}: genus {genus}"
     posed = pose_mesh(model, anny_body, mesh, shape, anny_body.pose_preset("a_pose", shape))
