@@ -22,7 +22,6 @@ SHELL_GENUS = {
 }
 
 
-
 def test_point_encoding_shortcut_equals_concatenated_offsets():
     torch.manual_seed(0)
     net = GarmentDecoder(n_clusters=7, cut_dim=6, style_dim=12)
