@@ -68,7 +68,8 @@ def run(args):
     progress = Progress(args.quiet)
     if recipe.train.bf16 and args.device == "cpu" and not bf16_helps():
         progress.say("note: the recipe trains under bfloat16 autocast, which this CPU emulates (no AMX or AVX-512 "
-                     "BF16): its steps run several times slower than float32 steps; the recipe is followed as written")
+                     "BF16): its steps run 1.6x to 14x slower than float32 steps on the CPUs measured; the recipe is "
+                     "followed as written")
     if args.force and os.path.isdir(args.out):
         shutil.rmtree(args.out)
     os.makedirs(args.out, exist_ok=True)

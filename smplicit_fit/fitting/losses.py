@@ -123,7 +123,7 @@ def surface_error_mm(model, body, params, samples) -> float:
         unposed = body.unpose_points(points, shape, pose, params.translation, kind=model.pose_kind).float()
         with network_precision():
             predicted = model.garment_udf(unposed, body, shape.float(), params.codes[model.cls])[0].float()
-        return float(1000 * predicted.abs().mean())
+        return float(surface_term(predicted))
 
 
 def false_cloth(predicted: torch.Tensor, distance: torch.Tensor, threshold: float) -> torch.Tensor:

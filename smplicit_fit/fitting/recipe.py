@@ -9,6 +9,7 @@ from a field to the code that uses it is one step: `kind` picks the module (`fit
 import dataclasses
 import json
 import math
+import os
 from dataclasses import dataclass, field
 from typing import Union
 
@@ -220,14 +221,10 @@ def load_recipe(path_or_name: str | None) -> Recipe:
 
 
 def _is_outfit_folder(path: str) -> bool:
-    import os
-
     return os.path.isfile(os.path.join(path, "outfit.json"))
 
 
 def _recipe_of_outfit(path: str) -> Recipe:
-    import os
-
     if not path.endswith(".json"):
         path = os.path.join(path, "outfit.json")
     try:

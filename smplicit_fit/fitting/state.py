@@ -6,6 +6,12 @@ import numpy as np
 import torch
 
 
+def raw_shape(shape: torch.Tensor, bounded: bool) -> torch.Tensor:
+    """The optimised form of a shape (1, S): logits of values kept inside [0.02, 0.98] where the shape is
+    bounded, else the shape itself (a copy)."""
+    return torch.logit(shape.clamp(0.02, 0.98)) if bounded else shape.clone()
+
+
 @dataclass
 class FitState:
     """The parameters a fit optimises, canonical frame (metres, y up, facing +z), batch of one.
@@ -27,7 +33,7 @@ class FitState:
         """The body's default shape in its rest pose at the origin, or the values given."""
         bounded = body.bounded_shape
         shape = body.default_shape() if shape is None else torch.as_tensor(shape, dtype=body.dtype).reshape(1, -1)
-        raw = torch.logit(shape.clamp(0.02, 0.98)) if bounded else shape.clone()
+        raw = raw_shape(shape, bounded)
         pose = (body.pose_preset("rest", shape) if pose is None
                 else torch.as_tensor(pose, dtype=body.dtype).reshape(1, -1, 3))
         translation = (torch.zeros(1, 3, dtype=body.dtype) if translation is None
@@ -39,7 +45,7 @@ class FitState:
         dtype = self.body.dtype
         with torch.no_grad():
             shape = torch.as_tensor(shape, dtype=dtype)[None]
-            self.shape_raw.copy_(torch.logit(shape.clamp(0.02, 0.98)) if self.bounded else shape)
+            self.shape_raw.copy_(raw_shape(shape, self.bounded))
             self.body_pose.copy_(torch.as_tensor(pose, dtype=dtype)[None, 1:])
             self.orientation.copy_(torch.as_tensor(orientation, dtype=dtype)[None])
             self.translation.copy_(torch.as_tensor(translation, dtype=dtype)[None])
