@@ -32,6 +32,32 @@ def fmt(value, digits=1, unit=""):
     return "–" if value is None else f"{value:.{digits}f}{unit}"
 
 
+def photos_section(photos) -> list:
+    s = photos["summary"]
+    t = s["seconds_median"]
+    steps = ", ".join(f"{k} {t[k]:.0f} s" for k in ("read", "features", "matching", "mapping", "masks", "dense",
+                                                        "colour", "fit") if k in t)
+    garments = ", ".join(f"{c} {v:.1f} mm" for c, v in s["scan_to_garment_mm_median"].items())
+    masks = "detected masks" if photos["masks"] == "detected" else "the true masks (`--masks truth`)"
+    return [f"## Photos to outfit, {masks} (`bench/bench_photos.py`)", "",
+            f"{len(photos['sets'])} synthetic sets of {photos['views']} photos ({photos['size']} px long side), "
+            f"{masks}, `--height` given; the exact scans fitted unlabelled for comparison.", "",
+            "| measure | median | target |", "|---|---|---|",
+            f"| views registered | {100 * s['registered_share_median']:.0f} % | ≥ 90 % |",
+            f"| camera centres after a similarity, of the height | {s['centre_error_pct_height_median']:.3f} % "
+            "| ≤ 1 % |",
+            f"| focal length | {s['focal_error_pct_median']:.3f} % | ≤ 1 % |",
+            f"| person surface within 10 mm: accuracy / completeness | "
+            f"{100 * s['surface_accuracy_within_10mm_median']:.0f} % / "
+            f"{100 * s['surface_completeness_within_10mm_median']:.0f} % | |",
+            f"| body error: photos / exact scan (unlabelled) | {s['body_error_mm_median']:.1f} mm / "
+            f"{s['exact_scan_body_error_mm_median']:.1f} mm (ratio {s['body_error_ratio_median']:.2f}) | "
+            "ratio ≤ 1.5 |",
+            f"| true garment points → fitted garment | {garments} | ≤ 10 mm |",
+            f"| end to end | {t['total']:.0f} s ({steps}) | ≤ 300 s |", "",
+            f"Measured on {describe(photos['machine'])}.", ""]
+
+
 def main():
     lines = ["# Measured numbers", "", "Written by `python bench/summarise.py` from `bench/results/*.json`; every",
              "number comes from the script named beside it, on the machine recorded in its JSON (2 cores).", ""]
@@ -143,6 +169,9 @@ def main():
         for part, other in fit.get("part_machines", {}).items():
             lines.append(f"The {part} part was carried over from an earlier run on {describe(other)}.")
         lines.append("")
+    for photos in (load("photos"), load("photos_truth_masks")):
+        if photos:
+            lines += photos_section(photos)
     sizer = load(os.path.join("sizer-like", "report"))
     if sizer:
         lines += ["## Sizer-style benchmark (`smplicit-fit bench`)", "",

@@ -1,6 +1,5 @@
 """`smplicit-fit SCAN --out DIR`: fit a body and a separate mesh for every garment to a 3D scan."""
 import os
-import time
 
 from smplicit_fit.errors import InputError
 from smplicit_fit.fitting.fit import fit_scan
@@ -10,7 +9,7 @@ from smplicit_fit.garments.model import read_garment_models
 from smplicit_fit.scans import read_scan
 
 from .output import check_output_folder, staged_output
-from .progress import Progress
+from .progress import Progress, StageBars
 
 
 def add_arguments(parser):
@@ -49,33 +48,23 @@ def run(args):
     garments = [g.strip() for g in args.garments.split(",") if g.strip()] if args.garments else None
     progress = Progress(args.quiet)
     scan = read_scan(args.scan, labels=args.labels, up=args.up, units=args.units, seed=args.seed)
-    bars = {}
-    last_report = [time.time()]  # a stage began when the one before it last reported (the first: at the fit's start)
-
-    def on_progress(stage, iteration, iterations, loss):
-        if stage not in bars:
-            for bar in bars.values():
-                bar.close()
-            bars[stage] = progress.bar(iterations, stage, unit="it", started=last_report[0])
-        bar = bars[stage]
-        bar.n = iteration
-        if loss is not None:  # stages that run no optimiser report no loss
-            bar.set_postfix_str(f"loss {loss:.4g}", refresh=False)
-        bar.refresh()
-        last_report[0] = time.time()
-
+    bars = StageBars(progress)
     with staged_output(args.out, args.force) as staging:
         outfit = fit_scan(scan=scan, recipe=recipe, garments=garments, joints=args.joints, seed=args.seed,
-                          body_spec=args.body, progress=on_progress, models=models)
-        for bar in bars.values():
-            bar.close()
+                          body_spec=args.body, progress=bars, models=models)
+        bars.close()
         outfit.save(staging, preview_scan=(scan.in_source_frame(scan.points), scan.faces, outfit.labels))
+    say_outfit(progress, outfit, args.out)
+    return 0
+
+
+def say_outfit(progress, outfit, out: str) -> None:
+    """The notes, each garment's distances and where the outfit is."""
     for note in outfit.info.get("notes", []):
         progress.say(f"note: {note}")
     for garment in outfit.garments:
         m = garment.metrics
         progress.say(f"{garment.cls:6s} scan->garment {m['scan_to_garment_mm']:.1f} mm, "
                      f"garment->scan {m['garment_to_scan_mm']:.1f} mm")
-    print(f"outfit: {os.path.abspath(args.out)}  (preview: {os.path.join(args.out, 'preview.png')}, "
+    print(f"outfit: {os.path.abspath(out)}  (preview: {os.path.join(out, 'preview.png')}, "
           f"{outfit.info['seconds']:.0f} s)")
-    return 0

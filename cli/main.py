@@ -11,7 +11,7 @@ from smplicit_fit.errors import InputError
 # name -> (module of this package, or None when not built yet; one-line help)
 COMMANDS = {
     "fit": (".fit_cmd", "fit a body and separate garment meshes to a 3D scan (the main job)"),
-    "photos": (None, "photo set -> cameras -> scan -> fit (photogrammetry to avatar)"),
+    "photos": (".photos_cmd", "photo set -> cameras -> scan -> fit (photogrammetry to avatar)"),
     "bench": (".bench_cmd", "Sizer-style benchmark: make or read scans, fit, score against baselines, report"),
     "sample": (".sample_cmd", "generate a garment from the garment model (prototype, latent code, PCA edits)"),
     "edit": (None, "change a fitted garment's cut or style, re-extract and re-pose it"),

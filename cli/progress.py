@@ -78,3 +78,35 @@ class Progress:
     def say(self, message: str) -> None:
         if not self.quiet:
             print(message, file=self.stream, flush=True)
+
+
+class StageBars:
+    """One bar per fitting stage, from a fit's progress callback (stage name, iteration, iterations, loss or
+    None): a stage's bar opens when it first reports and closes when the next stage does (or at close())."""
+
+    def __init__(self, progress: Progress):
+        self.progress = progress
+        self.bars = {}
+        self.last_report = time.time()  # a stage began when the one before it last reported
+
+    def __call__(self, stage, iteration, iterations, loss):
+        if stage not in self.bars:
+            self.close()
+            self.bars[stage] = self.progress.bar(iterations, stage, unit="it", started=self.last_report)
+        bar = self.bars[stage]
+        bar.n = iteration
+        if loss is not None:  # stages that run no optimiser report no loss
+            bar.set_postfix_str(f"loss {loss:.4g}", refresh=False)
+        bar.refresh()
+        self.last_report = time.time()
+
+    def step(self, name, seconds):
+        """A step timed elsewhere (a reconstruction step): its one line."""
+        self.close()
+        with self.progress.bar(0, name, started=time.time() - seconds):
+            pass
+        self.last_report = time.time()
+
+    def close(self):
+        for bar in self.bars.values():
+            bar.close()

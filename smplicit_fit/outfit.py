@@ -8,6 +8,7 @@
     avatar.glb    body and garments in one file for Blender or three.js
     preview.png   front, side and back: the scan beside the fit
     labels.npy    the per-vertex labels the fit used (given or found), in the scan's vertex order
+    (from photos, also scan.ply, the coloured person surface fitted; sfm/, the cameras; masks/: fit_photos)
 
 outfit.json alone is enough to rebuild every mesh with the garment models.
 """
@@ -37,6 +38,7 @@ class GarmentFit:
     canonical_faces: np.ndarray
     canonical_pose: str = "t_pose"
     metrics: dict = field(default_factory=dict)
+    colours: np.ndarray | None = None  # (V, 3) uint8 per posed vertex, from a coloured scan or the photos
 
     def record(self) -> dict:
         return {
@@ -67,6 +69,7 @@ class Outfit:
     garments: list = field(default_factory=list)
     labels: np.ndarray | None = None
     info: dict = field(default_factory=dict)  # recipe, stages, notes, seed, timings, source
+    body_colours: np.ndarray | None = None  # (V, 3) uint8 per body vertex, from a coloured scan or the photos
 
     def garment(self, cls: str) -> GarmentFit:
         for g in self.garments:
@@ -93,17 +96,18 @@ class Outfit:
     def save(self, folder: str, preview_scan=None) -> None:
         """Write the folder's files (into an existing, empty folder; the CLI stages and renames it)."""
         os.makedirs(os.path.join(folder, "canonical"), exist_ok=True)
-        trimesh.Trimesh(self.body_vertices, self.body_faces, process=False).export(os.path.join(folder, "body.ply"))
-        trimesh.Trimesh(self.body_canonical, self.body_faces, process=False).export(
+        _mesh(self.body_vertices, self.body_faces, self.body_colours).export(os.path.join(folder, "body.ply"))
+        _mesh(self.body_canonical, self.body_faces, self.body_colours).export(
             os.path.join(folder, "canonical", "body.ply"))
         scene = trimesh.Scene()
-        scene.add_geometry(_coloured(self.body_vertices, self.body_faces, render.PALETTE["skin"]), geom_name="body")
+        scene.add_geometry(_coloured(self.body_vertices, self.body_faces, render.PALETTE["skin"], self.body_colours),
+                           geom_name="body")
         for g in self.garments:
-            trimesh.Trimesh(g.vertices, g.faces, process=False).export(os.path.join(folder, f"{g.cls}.ply"))
+            _mesh(g.vertices, g.faces, g.colours).export(os.path.join(folder, f"{g.cls}.ply"))
             trimesh.Trimesh(g.canonical_vertices, g.canonical_faces, process=False).export(
                 os.path.join(folder, "canonical", f"{g.cls}.ply")
             )
-            scene.add_geometry(_coloured(g.vertices, g.faces, render.PALETTE[g.cls]), geom_name=g.cls)
+            scene.add_geometry(_coloured(g.vertices, g.faces, render.PALETTE[g.cls], g.colours), geom_name=g.cls)
         scene.export(os.path.join(folder, "avatar.glb"))
         if self.labels is not None:
             np.save(os.path.join(folder, "labels.npy"), np.asarray(self.labels, np.uint8))
@@ -113,8 +117,10 @@ class Outfit:
 
     def preview(self, scan=None, height=420) -> np.ndarray:
         """Front, side and back of the scan (labels as colours) beside the same views of the fit."""
-        fit = [render.Drawable(self.body_vertices, self.body_faces, color=render.PALETTE["skin"])]
-        fit += [render.Drawable(g.vertices, g.faces, color=render.PALETTE[g.cls]) for g in self.garments]
+        fit = [render.Drawable(self.body_vertices, self.body_faces, color=render.PALETTE["skin"],
+                               vertex_colors=self.body_colours)]
+        fit += [render.Drawable(g.vertices, g.faces, color=render.PALETTE[g.cls], vertex_colors=g.colours)
+                for g in self.garments]
         drawables = [fit]
         if scan is not None:
             vertices, faces, labels = scan
@@ -147,14 +153,15 @@ class Outfit:
             canonical = trimesh.load(os.path.join(folder, g["files"]["canonical"]), process=False)
             garments.append(GarmentFit(g["class"], g["z"], len(g["z_cut"]), np.asarray(posed.vertices),
                                        np.asarray(posed.faces), np.asarray(canonical.vertices),
-                                       np.asarray(canonical.faces), g["canonical_pose"], g["metrics"]))
+                                       np.asarray(canonical.faces), g["canonical_pose"], g["metrics"],
+                                       _vertex_colours(posed)))
         labels_path = os.path.join(folder, "labels.npy")
         info = {k: v for k, v in record.items() if k not in ("format", "smplicit_fit_version", "body", "garments")}
         return cls(
             record["body"]["model"], record["body"]["shape"], record["body"]["pose"], record["body"]["translation"],
             np.asarray(record["body"]["to_scan"]), np.asarray(body.vertices), np.asarray(body.faces),
             np.asarray(body_canonical.vertices),
-            garments, np.load(labels_path) if os.path.exists(labels_path) else None, info,
+            garments, np.load(labels_path) if os.path.exists(labels_path) else None, info, _vertex_colours(body),
         )
 
 
@@ -191,10 +198,27 @@ def validate_folder(folder: str) -> list:
     return problems
 
 
-def _coloured(vertices, faces, colour):
+def _mesh(vertices, faces, colours=None):
+    """A mesh for a PLY file: with per-vertex colours where there are any."""
+    if colours is None:
+        return trimesh.Trimesh(vertices, faces, process=False)
+    return trimesh.Trimesh(vertices, faces, vertex_colors=np.asarray(colours, np.uint8), process=False)
+
+
+def _coloured(vertices, faces, colour, colours=None):
+    """A mesh for avatar.glb: its vertex colours, or one colour (the class's) for the whole mesh."""
+    if colours is not None:
+        return _mesh(vertices, faces, colours)
     mesh = trimesh.Trimesh(vertices, faces, process=False)
     mesh.visual.face_colors = np.array([*colour, 255], dtype=np.uint8)
     return mesh
+
+
+def _vertex_colours(mesh):
+    """(V, 3) uint8 colours a PLY file holds per vertex, or None (a mesh written without)."""
+    if getattr(mesh.visual, "kind", None) != "vertex":
+        return None
+    return np.asarray(mesh.visual.vertex_colors)[:, :3].copy()
 
 
 def _in_frame(drawable, matrix):

@@ -77,6 +77,7 @@ def test_outfit_folder_validates_and_reloads(fitted, scan_folder, tmp_path):
     assert np.allclose(again.body_vertices, fitted.body_vertices, atol=1e-5)
     assert np.allclose(again.shape, fitted.shape) and np.allclose(again.pose, fitted.pose)
     assert np.allclose(again.translation, fitted.translation) and np.array_equal(again.labels, fitted.labels)
+    assert again.body_colours is None and all(g.colours is None for g in again.garments)  # a scan without colours
     for a, b in zip(again.garments, fitted.garments):
         assert np.allclose(a.z, b.z) and np.array_equal(a.faces, b.faces) and a.metrics == b.metrics
         assert np.allclose(a.vertices, b.vertices, atol=1e-5)
@@ -231,3 +232,21 @@ def test_an_open_jacket_is_fitted_open(anny_body, tmp_path):
     near = np.linalg.norm(hits - points[ray_index], axis=1) < 0.08
     covered = len(np.unique(ray_index[near])) / len(points)
     assert covered < 0.15, covered
+
+
+def test_a_coloured_scan_colours_the_body_and_garments(scan_folder, tmp_path):
+    """Each fitted mesh takes the colour of the nearest scan point of its own label: the body the skin's (even
+    where clothes hid it), each garment its class's; the colours are written and read back."""
+    scan = read_scan(str(scan_folder / "scan.ply"))
+    palette = {LABELS["skin"]: (230, 180, 150), LABELS["upper"]: (20, 60, 200), LABELS["pants"]: (40, 40, 40)}
+    colours = np.array([palette[label] for label in scan.labels], np.uint8)
+    outfit = fit_scan(scan=dataclasses.replace(scan, colors=colours), recipe=TINY, seed=0)
+    assert np.all(outfit.body_colours == palette[LABELS["skin"]])  # the scan's own labels choose the points
+    for garment in outfit.garments:
+        assert np.all(garment.colours == palette[LABELS[garment.cls]]), garment.cls
+    folder = tmp_path / "outfit"
+    folder.mkdir()
+    outfit.save(str(folder))
+    again = Outfit.load(str(folder))
+    assert np.array_equal(again.body_colours, outfit.body_colours)
+    assert all(np.array_equal(a.colours, b.colours) for a, b in zip(again.garments, outfit.garments))

@@ -56,9 +56,12 @@ def _canonical(name: str) -> str:
 
 def test_every_imported_package_is_declared():
     """Each third-party module imported anywhere in smplicit_fit/ or cli/ (at the top or inside a function) comes
-    from a distribution that install_requires names: an undeclared one breaks a fresh install only."""
+    from a distribution that install_requires or an extra names: an undeclared one breaks a fresh install only."""
+    config = _setup_cfg()
+    lines = config["options"]["install_requires"].strip().splitlines()
+    lines += [line for extra in config["options.extras_require"].values() for line in extra.strip().splitlines()]
     declared = {_canonical(re.split(r"[<>=!~;\[ ]", line.strip(), maxsplit=1)[0])
-                for line in _setup_cfg()["options"]["install_requires"].strip().splitlines()}
+                for line in lines if line.strip() and not line.strip().startswith("#")}
     imported = {}
     for path in [*(ROOT / "smplicit_fit").rglob("*.py"), *(ROOT / "cli").rglob("*.py")]:
         for node in ast.walk(ast.parse(path.read_text(), str(path))):
@@ -74,7 +77,7 @@ def test_every_imported_package_is_declared():
     undeclared = {module: str(where) for module, where in imported.items()
                   if module not in sys.stdlib_module_names and module != "smplicit_fit"
                   and not {_canonical(d) for d in providers.get(module, [module])} & declared}
-    assert not undeclared, f"imported but not in setup.cfg install_requires: {undeclared}"
+    assert not undeclared, f"imported but not in setup.cfg install_requires or an extra: {undeclared}"
 
 
 def _run(command, **kwargs):

@@ -129,7 +129,7 @@ def test_existing_output_is_refused_without_force(tmp_path):
 
 
 def test_unbuilt_commands_say_so():
-    result = _run_cli("photos", "shoot/")
+    result = _run_cli("edit", "outfit/")
     assert result.returncode == 2 and "not built" in result.stderr
 
 
@@ -153,3 +153,19 @@ def test_only_the_command_run_is_imported():
     assert "--prototype" in sample.stdout
     loaded = sample.stdout.strip().splitlines()[-1]
     assert "smplicit_fit.cli.sample_cmd" in loaded and "smplicit_fit.cli.fit_cmd" not in loaded
+
+
+@pytest.mark.parametrize("photos, scan", [("photos", "scan"), ("photos-fast", "scan-fast")])
+def test_photo_recipes_are_the_scan_recipes_with_silhouettes(photos, scan):
+    """The photos recipes run the scan recipes' stages, with the silhouette terms in every body stage and no
+    colour rule in the segmentation (textured clothes pass for skin)."""
+    from smplicit_fit.fitting.recipe import BodyStage, SegmentStage
+
+    with_photos, without = load_recipe(photos), load_recipe(scan)
+    assert [(s.name, s.kind) for s in with_photos.stages] == [(s.name, s.kind) for s in without.stages]
+    for stage in with_photos.stages:
+        if isinstance(stage, BodyStage):
+            assert stage.weights["silhouette"] > 0 and stage.weights["silhouette_coverage"] > 0
+        if isinstance(stage, SegmentStage):
+            assert stage.colours is False
+    assert all(getattr(s, "colours", True) for s in without.stages)

@@ -8,7 +8,7 @@ import torch
 from scipy.spatial import cKDTree
 
 from .. import __version__
-from ..garment_classes import IGNORE_LABEL
+from ..garment_classes import IGNORE_LABEL, LABELS
 from ..geometry.distance import MeshDistance
 from ..geometry.transforms import apply_transform
 from ..outfit import GarmentFit, Outfit
@@ -36,10 +36,29 @@ def assemble(fit: FitRun) -> Outfit:
         shape, pose = params.shape(), params.pose()
         body_posed = body.forward(shape, pose, params.translation).vertices[0].numpy().astype(np.float64)
         body_canonical = body.canonical(shape, "t_pose")[0].numpy().astype(np.float64)
+    labels = _scan_labels(fit)
     fits = [_garment_fit(fit, cls, canonical, posed, to_scan) for cls, (canonical, posed) in fit.meshes.items()]
+    body_colours = None
+    if fit.scan.colors is not None:
+        own = fit.scan.labels if fit.labelled else labels  # a scan's own labels, where it has them
+        body_colours = colours_by_label(body_posed, fit.scan.points, fit.scan.colors, own, LABELS["skin"])
+        for garment, (_, posed) in zip(fits, fit.meshes.values()):
+            garment.colours = colours_by_label(posed.vertices, fit.scan.points, fit.scan.colors, own,
+                                               LABELS[garment.cls])
     return Outfit(body.name, shape[0].tolist(), pose[0].tolist(), params.translation[0].tolist(), to_scan,
-                  apply_transform(to_scan, body_posed), body.faces, body_canonical, fits, _scan_labels(fit),
-                  _record(fit))
+                  apply_transform(to_scan, body_posed), body.faces, body_canonical, fits, labels,
+                  _record(fit), body_colours)
+
+
+def colours_by_label(vertices, scan_points, scan_colours, scan_labels, label: int) -> np.ndarray:
+    """Colours (V, 3) uint8 for a fitted mesh (canonical frame) from the nearest coloured scan point of its own
+    label (the body: skin; a garment: its class), or of any label where the scan has none of it: the parts
+    the scan did not show (the body under clothes) take the colour of the nearest place it did."""
+    pool = np.ones(len(scan_points), bool)
+    if scan_labels is not None and np.any(scan_labels == label):
+        pool = scan_labels == label
+    _, nearest = cKDTree(scan_points[pool]).query(vertices, workers=-1)
+    return np.asarray(scan_colours, np.uint8)[pool][nearest]
 
 
 def _garment_fit(fit: FitRun, cls: str, canonical, posed, to_scan) -> GarmentFit:

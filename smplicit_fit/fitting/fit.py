@@ -23,7 +23,7 @@ from .target import ScanTarget
 
 @deterministic_kernels()
 def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=None, joints=None, up=None, units=None,
-             seed: int = 0, body_spec: str = "anny", progress=None, models=None) -> Outfit:
+             seed: int = 0, body_spec: str = "anny", progress=None, models=None, silhouettes=None) -> Outfit:
     """Fit body and garments to a scan file (PLY, OBJ, OFF, STL; mesh or point cloud) or an already read `scan`.
 
     recipe: a Recipe, a shipped recipe's name ('scan', 'scan-fast'), a TOML file or an outfit.json to re-run.
@@ -32,6 +32,7 @@ def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=No
     joints in the scan's frame (dict or JSON file). up, units: override the reader's detection. progress: a
     callable (stage name, iteration, iterations, loss or None) for display. models: class -> GarmentModel
     to use instead of the shipped ones (trained on `body_spec`'s body; `read_garment_models` reads them).
+    silhouettes: a photo set's registered views and person masks, for the recipe's silhouette terms.
     Returns the Outfit: body and garments posed in the scan's frame and units, canonical meshes, metrics.
     """
     torch.manual_seed(seed)
@@ -40,14 +41,15 @@ def fit_scan(scan_path=None, *, scan=None, recipe=None, garments=None, labels=No
         scan = read_scan(scan_path, labels=labels, up=up, units=units, seed=seed)
     check_person(scan)
     check_recipe_labels(scan, recipe)
-    fit = start_run(scan, recipe, seed, load_body_model(body_spec), garments, joints, models)
+    fit = start_run(scan, recipe, seed, load_body_model(body_spec), garments, joints, models, silhouettes)
     fit.progress = progress
     for stage in recipe.stages:
         fit = RUNNERS[stage.kind](fit, stage)
     return assemble(fit)
 
 
-def start_run(scan, recipe: Recipe, seed: int, body, garments=None, joints=None, models=None) -> FitRun:
+def start_run(scan, recipe: Recipe, seed: int, body, garments=None, joints=None, models=None,
+              silhouettes=None) -> FitRun:
     """The FitRun before its first stage: every garment model the fit may use loaded and checked (a body the
     models were not trained on is refused here, not after the body stages), the target subsampled and
     without any support, the body at rest."""
@@ -71,6 +73,7 @@ def start_run(scan, recipe: Recipe, seed: int, body, garments=None, joints=None,
     # the body free to shrink inside the scan.
     terms_target = target if target.labels is not None else \
         target.with_labels(np.full(len(target.points), LABELS["skin"], np.uint8))
-    body_terms = BodyTerms(body, terms_target, joint_targets(body, joints, scan), shape_mean=body.default_shape()[0])
+    body_terms = BodyTerms(body, terms_target, joint_targets(body, joints, scan), shape_mean=body.default_shape()[0],
+                           silhouettes=silhouettes)
     return FitRun(body, recipe, seed, scan, target, FitState.start(body), body_terms, candidates,
                   asked=tuple(garments or ()), support=support, notes=notes)

@@ -71,7 +71,7 @@ class FitRun:
         """New labels for the target, and the body terms that follow them."""
         self.target = self.target.with_labels(labels)
         terms = self.body_terms
-        self.body_terms = BodyTerms(self.body, self.target, terms.joints, terms.shape_mean)
+        self.body_terms = BodyTerms(self.body, self.target, terms.joints, terms.shape_mean, terms.silhouettes)
 
 
 def label_shares(labels: np.ndarray) -> dict:

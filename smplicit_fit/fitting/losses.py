@@ -3,7 +3,8 @@
 Body terms are in cm^2 (squared distances), garment terms in mm (absolute distances), priors unitless.
 Body (clothing-aware Chamfer): skin points attract the body closely; the body must stay inside the scan
 where clothes cover it; garment points pull the body only weakly (clothes sit near, not on, the body);
-joints when given; the pose prior; a weak shape prior.
+joints when given; the pose prior; a weak shape prior; for a photo set, the body inside every view's person
+mask and the masks covered (`photogrammetry.silhouette`).
 Garments (Eq. 5): C(P_beta(unposed q), z) = d(q) for scan points of the garment (d = 0) and free-space
 samples around them; no garment shell in the space in front of bare skin (`false_cloth`); a Mahalanobis
 prior on z from the stored latent statistics.
@@ -33,7 +34,7 @@ def geman_mcclure(residual: torch.Tensor, scale: float = ROBUST_SCALE) -> torch.
 class BodyTerms:
     """Evaluates the body terms for a state; holds the per-fit constants (labels, faces, joint targets)."""
 
-    def __init__(self, body, target, joints=None, shape_mean=None):
+    def __init__(self, body, target, joints=None, shape_mean=None, silhouettes=None):
         self.body = body
         self.target = target
         self.faces = torch.as_tensor(body.faces, dtype=torch.long)
@@ -43,6 +44,7 @@ class BodyTerms:
                         else np.zeros(0, int))
         self.joints = joints  # (mask (J,), positions (J, 3)) or None
         self.shape_mean = shape_mean
+        self.silhouettes = silhouettes  # photogrammetry.silhouette.Silhouettes of a photo set, or None
         self.robust_scale = ROBUST_SCALE
 
     def __call__(self, state, weights: dict, rng: np.random.Generator, n_points: int,
@@ -76,6 +78,13 @@ class BodyTerms:
             if weights.get("coverage", 0) > 0:
                 anchor = torch.as_tensor(self.target.points[index], dtype=vertices.dtype)
                 terms["coverage"] = CM2 * geman_mcclure((sampled - anchor).norm(dim=-1), self.robust_scale).mean()
+        if self.silhouettes is not None and (weights.get("silhouette", 0) > 0
+                                             or weights.get("silhouette_coverage", 0) > 0):
+            sampled = vertices[torch.as_tensor(rng.integers(0, len(vertices), min(n_points, len(vertices))))]
+            if weights.get("silhouette", 0) > 0:
+                terms["silhouette"] = self.silhouettes.outside(sampled)
+            if weights.get("silhouette_coverage", 0) > 0:
+                terms["silhouette_coverage"] = self.silhouettes.coverage(sampled, rng)
         if weights.get("joints", 0) > 0 and self.joints is not None:
             mask, positions = self.joints
             terms["joints"] = CM2 * (out.joints[0][mask] - positions[mask]).square().sum(-1).mean()

@@ -17,10 +17,11 @@ from ..config import from_dict, read_toml
 from ..errors import InputError
 from ..resources import recipe_path
 
-SHIPPED_RECIPES = ("scan", "scan-fast")
+SHIPPED_RECIPES = ("scan", "scan-fast", "photos", "photos-fast")
 FREE_PARAMETERS = ("orientation", "translation", "shape", "pose", "z")
-BODY_TERMS = ("skin", "inside", "garment_attract", "coverage", "joints", "pose_prior", "shape_prior")
-GARMENT_TERMS = ("surface", "free_space", "false_cloth", "latent", "pose_prior", "skin", "inside")
+BODY_TERMS = ("skin", "inside", "garment_attract", "coverage", "joints", "pose_prior", "shape_prior", "silhouette",
+              "silhouette_coverage")
+GARMENT_TERMS = ("surface", "free_space", "false_cloth", "latent", "pose_prior", "skin", "inside", "silhouette")
 SCHEDULES = ("constant", "linear", "cosine")
 
 
@@ -77,6 +78,7 @@ class SegmentStage:
     kind: str = "segment"
     lower_iterations: int = 40  # code iterations of each lower-garment model when telling pants from a skirt
     lower_points: int = 3000  # scan points each of those fits uses
+    colours: bool = True  # points coloured like the confidently bare ones count as skin (scans with colours)
 
 
 @dataclass

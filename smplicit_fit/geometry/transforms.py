@@ -98,3 +98,16 @@ def compose_affine(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
 def apply_affine(transforms: torch.Tensor, points: torch.Tensor) -> torch.Tensor:
     """Apply per-point maps (..., 3, 4) to points (..., 3): tensors, or numpy arrays alike."""
     return (transforms[..., :3] @ points[..., None])[..., 0] + transforms[..., 3]
+
+
+def similarity_transform(source: np.ndarray, target: np.ndarray) -> tuple:
+    """(scale, R (3, 3), t (3,)) minimising |scale R source + t - target|^2 over paired points (N, 3) (Umeyama
+    1991, Eq. 40-42): how one reconstruction's frame maps onto another's, e.g. cameras onto the true ones."""
+    mu_s, mu_t = source.mean(0), target.mean(0)
+    a, b = source - mu_s, target - mu_t
+    U, S, Vt = np.linalg.svd(b.T @ a / len(a))
+    D = np.eye(3)
+    D[2, 2] = np.sign(np.linalg.det(U @ Vt))
+    R = U @ D @ Vt
+    scale = float((S * np.diag(D)).sum() / a.var(0).sum())
+    return scale, R, mu_t - scale * R @ mu_s

@@ -80,7 +80,7 @@ def _evaluator(fit: FitRun, stage: GarmentStage, samples: dict, draws: SampleDra
     by_kind = {}
     for cls, model in fit.models.items():
         by_kind.setdefault(model.pose_kind, []).append(cls)
-    skin_terms = {k: v for k, v in stage.weights.items() if k in ("skin", "inside")}
+    skin_terms = {k: v for k, v in stage.weights.items() if k in ("skin", "inside", "silhouette")}
     count = len(fit.models)  # each garment's terms count 1 / count
 
     def evaluate():

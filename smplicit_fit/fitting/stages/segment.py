@@ -15,7 +15,8 @@ def run(fit: FitRun, stage: SegmentStage) -> FitRun:
     if fit.labelled:
         return fit
     started = time.perf_counter()
-    labels, notes = segment.segment_scan(fit.body, fit.params, fit.target, colors=fit.target.colors)
+    labels, notes = segment.segment_scan(fit.body, fit.params, fit.target,
+                                         colors=fit.target.colors if stage.colours else None)
     notes = ["the scan has no labels: segmented it from the fitted body (labels.npy)"] + notes
     labels, lower_notes = _lower_garment(fit, stage, labels)
     notes += lower_notes
