@@ -39,7 +39,7 @@ weights: $(STAMP)
 test: $(STAMP)
 	$(PY) -m pytest -q
 
-# The unit tier (about a minute on 2 cores) and the linter; `make test` runs everything.
+# The unit tier (about 90 s on 2 cores) and the linter; `make test` runs everything.
 test-fast: $(STAMP)
 	$(VENV)/bin/ruff check .
 	$(PY) -m pytest -q -m "not slow"
