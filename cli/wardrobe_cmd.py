@@ -87,16 +87,21 @@ def _one_scan(task):
     return k, tile, record
 
 
+def _in_parallel(worker, tasks, jobs: int, bar) -> list:
+    """The workers' results (each led by its index k) in index order, the bar counting them as they finish."""
+    results = []
+    with bar:
+        for result in dataset.parallel_map(worker, tasks, jobs):
+            results.append(result)
+            bar.update(1)
+    return sorted(results, key=lambda r: r[0])
+
+
 def _make_scans(body, args, staging, progress):
     folder = os.path.join(staging, "scans")
     os.makedirs(folder, exist_ok=True)
     tasks = [(args.body, args.seed, k, folder, args.noise, args.holes) for k in range(args.scans)]
-    results = []
-    with progress.bar(args.scans, "scans", unit="scan") as bar:
-        for result in dataset.parallel_map(_one_scan, tasks, args.jobs):
-            results.append(result)
-            bar.update(1)
-    results.sort(key=lambda r: r[0])
+    results = _in_parallel(_one_scan, tasks, args.jobs, progress.bar(args.scans, "scans", unit="scan"))
     captions = [f"{r[2]['name']}: " + "+".join(t for _, t in r[2]["outfit"]) for r in results]
     sheet = render.contact_sheet([r[1] for r in results], 4, captions, tile_height=240)
     render.save_png(os.path.join(staging, "scans.png"), sheet)
@@ -137,12 +142,7 @@ def _one_photo_set(task):
 
 def _make_photo_sets(args, staging, progress):
     tasks = [(args.body, args.seed, k, staging, args.views, args.rings, args.size) for k in range(args.photos)]
-    results = []
-    with progress.bar(args.photos, "photo sets", unit="set") as bar:
-        for result in dataset.parallel_map(_one_photo_set, tasks, args.jobs):
-            results.append(result)
-            bar.update(1)
-    results.sort(key=lambda r: r[0])
+    results = _in_parallel(_one_photo_set, tasks, args.jobs, progress.bar(args.photos, "photo sets", unit="set"))
     tiles = [tile for r in results for tile in r[1]]
     captions = [caption for r in results for caption in r[2]]
     sheet = render.contact_sheet(tiles, 4, captions, tile_height=320)

@@ -4,6 +4,7 @@ vertex when it is in front of the camera, inside the image, facing it and not hi
 (a ray from the vertex to the camera centre; Embree through trimesh)."""
 import numpy as np
 import trimesh
+from scipy import ndimage
 from scipy.spatial import cKDTree
 
 MIN_COSINE = 0.2  # grazing views smear colour across the surface
@@ -46,13 +47,6 @@ def vertex_colours(vertices: np.ndarray, faces: np.ndarray, views, images) -> tu
 
 def _bilinear(image: np.ndarray, pixels: np.ndarray) -> np.ndarray:
     """Colours (N, 3) float at pixel positions (N, 2) (x right, y down; pixel centres at integer + 0.5)."""
-    x = pixels[:, 0] - 0.5
-    y = pixels[:, 1] - 0.5
-    x0 = np.clip(np.floor(x).astype(int), 0, image.shape[1] - 2)
-    y0 = np.clip(np.floor(y).astype(int), 0, image.shape[0] - 2)
-    fx = np.clip(x - x0, 0, 1)[:, None]
-    fy = np.clip(y - y0, 0, 1)[:, None]
-    image = image.astype(np.float64)
-    top = image[y0, x0] * (1 - fx) + image[y0, x0 + 1] * fx
-    bottom = image[y0 + 1, x0] * (1 - fx) + image[y0 + 1, x0 + 1] * fx
-    return top * (1 - fy) + bottom * fy
+    coordinates = np.stack([pixels[:, 1] - 0.5, pixels[:, 0] - 0.5])  # (row, column) of pixel centres
+    return np.stack([ndimage.map_coordinates(image[..., c].astype(np.float64), coordinates, order=1, mode="nearest")
+                     for c in range(image.shape[2])], 1)

@@ -45,10 +45,7 @@ def carve(views, masks, lo: np.ndarray, hi: np.ndarray, voxel: float, keep=None,
     seen = np.zeros(len(index), np.int16)
     allowed_at_most = _misses_allowed(len(views), misses_share)
     for view, mask in zip(views, masks):
-        pixels, depth = view.project(grid[index])
-        column = np.floor(pixels[:, 0]).astype(int)
-        row = np.floor(pixels[:, 1]).astype(int)
-        inside = (depth > 0) & (column >= 0) & (row >= 0) & (column < mask.shape[1]) & (row < mask.shape[0])
+        row, column, inside, _ = view.pixel_indices(grid[index], mask.shape)
         seen += inside
         hit = np.zeros(len(index), bool)
         hit[inside] = mask[row[inside], column[inside]]
@@ -135,10 +132,7 @@ def consistent_masks(views, masks, hull: Hull, dilate_px: int = 2) -> list:
     rule out (a chair, a second person in one photo) is not the person's."""
     result = []
     for view, mask in zip(views, masks):
-        pixels, depth = view.project(hull.voxels)
-        column = np.floor(pixels[:, 0]).astype(int)
-        row = np.floor(pixels[:, 1]).astype(int)
-        ok = (depth > 0) & (column >= 0) & (row >= 0) & (column < mask.shape[1]) & (row < mask.shape[0])
+        row, column, ok, depth = view.pixel_indices(hull.voxels, mask.shape)
         covered = np.zeros(mask.shape, bool)
         covered[row[ok], column[ok]] = True
         # Voxels project a few pixels apart: close the gaps between their centres.

@@ -147,16 +147,16 @@ def reconstruct_person(folder, work_dir: str, options: ReconstructionOptions = R
 def triangulated_joints(views, landmarks, visibility, seed: int) -> dict:
     """Body joint name -> (3,) world position, from the detector's 2D landmarks seen in two or more views."""
     from .person import JOINT_LANDMARKS
-    from .triangulate import projection_matrices, triangulate_joints
+    from .triangulate import named_points, projection_matrices, triangulate_joints
 
     K = np.array([v.K for v in views])
     R = np.array([v.R for v in views])
     t = np.array([v.t for v in views])
     names = list(JOINT_LANDMARKS)
     index = [JOINT_LANDMARKS[n] for n in names]
-    points, inliers, _ = triangulate_joints(projection_matrices(K, R, t), landmarks[:, index],
-                                            visibility[:, index], rng=np.random.default_rng([seed, 41]))
-    return {name: points[k] for k, name in enumerate(names) if np.isfinite(points[k]).all()}
+    triangulated = triangulate_joints(projection_matrices(K, R, t), landmarks[:, index], visibility[:, index],
+                                      rng=np.random.default_rng([seed, 41]))
+    return {name: np.asarray(xyz) for name, xyz in named_points(names, triangulated).items()}
 
 
 def write_sfm_model(photo_scan: PhotoScan, folder: str) -> None:

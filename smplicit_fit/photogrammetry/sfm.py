@@ -53,6 +53,15 @@ class View:
         xy = xy * radial
         return xy * np.diag(self.K)[:2] + self.K[:2, 2], depth
 
+    def pixel_indices(self, points: np.ndarray, shape: tuple) -> tuple:
+        """(rows (N,), columns (N,), inside (N,) bool, depths (N,)) of the pixels of an image of `shape`
+        (H, W, ...) that world points (N, 3) fall in; inside: in front of the camera and within the image."""
+        pixels, depth = self.project(points)
+        columns = np.floor(pixels[:, 0]).astype(int)
+        rows = np.floor(pixels[:, 1]).astype(int)
+        inside = (depth > 0) & (columns >= 0) & (rows >= 0) & (columns < shape[1]) & (rows < shape[0])
+        return rows, columns, inside, depth
+
     def transformed(self, scale: float, rotation: np.ndarray, translation: np.ndarray) -> "View":
         """The same camera in the frame X' = scale * rotation X + translation."""
         R = self.R @ rotation.T
@@ -62,14 +71,11 @@ class View:
 
 @dataclass
 class SfmResult:
-    """The kept model: its views (registered photos, in input order), sparse points (M, 3) with colours
-    (M, 3) uint8 and reprojection errors (M,) px, the mean reprojection error, per-step seconds, and the
-    pycolmap Reconstruction itself (to write the text model)."""
+    """The kept model: its views (registered photos, in input order), sparse points (M, 3), the mean
+    reprojection error, per-step seconds, and the pycolmap Reconstruction itself (to write the text model)."""
 
     views: list
     points: np.ndarray
-    colors: np.ndarray
-    point_errors: np.ndarray
     mean_reprojection_px: float
     seconds: dict
     reconstruction: object
@@ -90,8 +96,9 @@ def run_sfm(photos: list[Photo], work_dir: str, options: SfmOptions = SfmOptions
     database = os.path.join(work_dir, "database.db")
     seconds = {}
     started = time.perf_counter()
+    mode = _camera_mode(photos)
     pycolmap.extract_features(database, image_dir, image_names=[p.name for p in photos],
-                              camera_mode=_camera_mode(photos), reader_options=_reader_options(photos),
+                              camera_mode=mode, reader_options=_reader_options(photos, mode),
                               extraction_options=_extraction_options(options), device=pycolmap.Device.cpu)
     seconds["features"] = _step(on_step, "features", started)
     started = time.perf_counter()
@@ -139,10 +146,10 @@ def _camera_mode(photos):
     return pycolmap.CameraMode.SINGLE if len(keys) == 1 and photos[0].focal_px else pycolmap.CameraMode.PER_IMAGE
 
 
-def _reader_options(photos):
+def _reader_options(photos, mode):
     options = pycolmap.ImageReaderOptions(camera_model="SIMPLE_RADIAL")
     first = photos[0]
-    if _camera_mode(photos) == pycolmap.CameraMode.SINGLE:
+    if mode == pycolmap.CameraMode.SINGLE:
         width, height = first.size
         options.camera_params = f"{first.focal_px},{width / 2},{height / 2},0"
     return options
@@ -168,9 +175,6 @@ def _result(reconstruction, photos, seconds) -> SfmResult:
             image.name, np.array([[f, 0, cx], [0, f, cy], [0, 0, 1.0]]), float(k1),
             np.asarray(pose.rotation.matrix()), np.asarray(pose.translation), camera.width, camera.height)
     views = [by_name[p.name] for p in photos if p.name in by_name]
-    points3d = list(reconstruction.points3D.values())
-    points = np.array([p.xyz for p in points3d]).reshape(-1, 3)
-    colors = np.array([p.color for p in points3d], dtype=np.uint8).reshape(-1, 3)
-    errors = np.array([p.error for p in points3d]).reshape(-1)
-    return SfmResult(views, points, colors, errors, float(reconstruction.compute_mean_reprojection_error()),
+    points = np.array([p.xyz for p in reconstruction.points3D.values()]).reshape(-1, 3)
+    return SfmResult(views, points, float(reconstruction.compute_mean_reprojection_error()),
                      seconds, reconstruction, len(photos))
