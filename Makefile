@@ -3,7 +3,7 @@ VENV ?= .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: setup photos demo demo-photos test test-fast bench weights clean-venv
+.PHONY: setup photos test-tools demo demo-photos test test-fast bench weights viewer clean-venv
 
 setup: $(STAMP)
 
@@ -36,11 +36,16 @@ weights: $(STAMP)
 		$(VENV)/bin/smplicit-fit train $$c --out runs/$$c --seed 0 && cp runs/$$c/$$c.pt smplicit_fit/garments/weights/$$c.pt || exit 1; \
 	done
 
-test: $(STAMP)
+# The avatar's real consumers the tests drive: Blender, Chromium, the Khronos glTF validator (a test that needs
+# one skips, saying why, only where it cannot be installed).
+test-tools:
+	@sh scripts/ensure-test-tools.sh
+
+test: $(STAMP) test-tools
 	$(PY) -m pytest -q
 
-# The unit tier (about 90 s on 2 cores) and the linter; `make test` runs everything.
-test-fast: $(STAMP)
+# The unit tier (about 2 minutes on 2 cores) and the linter; `make test` runs everything.
+test-fast: $(STAMP) test-tools
 	$(VENV)/bin/ruff check .
 	$(PY) -m pytest -q -m "not slow"
 
@@ -53,8 +58,13 @@ bench: $(STAMP)
 	$(PY) bench/bench_train.py
 	$(PY) bench/bench_fit.py
 	$(PY) bench/bench_photos.py
+	$(PY) bench/bench_avatar.py
 	$(VENV)/bin/smplicit-fit bench --make 12 --seed 0 --out bench/results/sizer-like --force
 	$(PY) bench/summarise.py
+
+# Rebuild the three.js bundle viewer.html inlines (committed; pinned versions in web/viewer/package-lock.json).
+viewer:
+	sh web/viewer/build.sh
 
 clean-venv:
 	rm -rf $(VENV)

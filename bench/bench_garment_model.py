@@ -3,8 +3,10 @@
 1. Reconstruction of held-out wardrobe garments (seeds never used in training) by optimising z only:
    mean two-way surface distance per class and type (targets: <= 5 mm upper, pants, skirt; <= 4 mm
    shoes; <= 8 mm hair), and the genus of the extracted shell against the source's boundary loops - 1.
-2. Random samples from the stored latent distribution: share with one main component and a plausible
-   extent (target >= 95% of 100).
+2. Random codes as `smplicit-fit sample CLASS --random --seed S` draws them (`random_code`, seeds 1..N, at
+   sample's 256^3 on the default body): how many give a valid garment, i.e. one of at least MIN_FACES faces
+   with one main component and a plausible extent (target: all); and, with --baseline, the same seeds drawn
+   as before (one unbounded Gaussian draw, no check).
 3. Interpretability: correlation of the first PCA direction of z_cut with sleeve length (upper) and leg
    length (pants) over the held-out codes (target |r| >= 0.8); interpolation tshirt -> hoodie and
    tshirt -> jacket (contact sheet bench/results/interpolation.png, every step valid).
@@ -12,7 +14,8 @@
    (target >= 98%).
 
 Run: python bench/bench_garment_model.py [--per-type 4] [--random 100] [--resolution 256] [--iterations 200]
-     [--classes ...]
+     [--classes ...] [--part all|random] [--baseline]
+--part random measures part 2 alone and writes it into the JSON, keeping the other parts' recorded numbers.
 """
 import argparse
 import json
@@ -29,10 +32,12 @@ from common import machine, write_result  # noqa: E402
 
 from smplicit_fit import render  # noqa: E402
 from smplicit_fit.body import load_body_model  # noqa: E402
+from smplicit_fit.errors import InputError  # noqa: E402
 from smplicit_fit.garment_classes import CLASSES  # noqa: E402
 from smplicit_fit.garments.generate import garment_mesh  # noqa: E402
-from smplicit_fit.garments.model import load_garment_model  # noqa: E402
+from smplicit_fit.garments.model import TRUNCATION_SDS, load_garment_model  # noqa: E402
 from smplicit_fit.garments.reconstruct import fit_code  # noqa: E402
+from smplicit_fit.garments.sampling import RANDOM_CODE_TRIES, random_code  # noqa: E402
 from smplicit_fit.geometry.distance import MeshDistance  # noqa: E402
 from smplicit_fit.geometry.mesh_ops import shell_genus  # noqa: E402
 from smplicit_fit.wardrobe import catalog, samples  # noqa: E402
@@ -42,6 +47,8 @@ from smplicit_fit.wardrobe.garment import EXPECTED_LOOPS  # noqa: E402
 
 TARGET_MM = {"upper": 5.0, "pants": 5.0, "skirt": 5.0, "shoes": 4.0, "hair": 8.0}
 HELD_OUT_SEED = 9000  # training data uses seeds 101-105
+MIN_FACES = 5000  # a garment's shell at 256^3 has 12k (a pair of small shoes) to 300k faces
+SAMPLE_RESOLUTION = 256  # `smplicit-fit sample`'s default
 RESULTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results")
 
 
@@ -141,14 +148,48 @@ def correlation(model, rows, key):
     return float(np.corrcoef(projection, values)[0, 1])
 
 
-def random_validity(model, body, count, resolution):
-    rng = np.random.default_rng(0)
+def random_codes(model, body, count, resolution=SAMPLE_RESOLUTION, baseline=False):
+    """Seeds 1..count drawn as `sample --random --seed S` draws them, each garment extracted at `resolution`:
+    valid ones (`plausible`, >= MIN_FACES faces), the seeds that needed more than one draw, the faces; with
+    `baseline`, the same seeds drawn the old way (one unbounded draw, `truncation=None`), for comparison."""
+    started = time.perf_counter()
     shape = body.default_shape()
-    ok = 0
-    for z in model.latent.sample(rng, count):
-        mesh = garment_mesh(model, body, shape, torch.as_tensor(z), resolution=resolution)
-        ok += plausible(model, body, shape, mesh)
-    return ok / count
+    rows = []
+    for seed in range(1, count + 1):
+        try:
+            z = random_code(model, body, shape, np.random.default_rng(seed), resolution=resolution)
+        except InputError:
+            rows.append({"seed": seed, "draws": None, "faces": 0, "valid": False})
+            continue
+        again = np.random.default_rng(seed)  # which draw it was: the same generator, draw by draw
+        draws = next(k for k in range(1, RANDOM_CODE_TRIES + 1) if np.array_equal(model.latent.sample(again)[0], z))
+        rows.append({"seed": seed, "draws": draws, **garment_validity(model, body, shape, z, resolution)})
+    result = validity_summary(rows)
+    result.update({"sampler": f"random_code: truncated at {TRUNCATION_SDS:g} sd, up to {RANDOM_CODE_TRIES} draws",
+                   "seeds": [1, count], "resolution": resolution, "min_faces": MIN_FACES,
+                   "redrawn_seeds": [r["seed"] for r in rows if (r["draws"] or 0) > 1]})
+    if baseline:
+        old = [{"seed": seed, **garment_validity(
+            model, body, shape, model.latent.sample(np.random.default_rng(seed), truncation=None)[0], resolution)}
+            for seed in range(1, count + 1)]
+        result["unbounded_single_draw"] = validity_summary(old)
+    result["seconds"] = time.perf_counter() - started
+    result["machine"] = machine()
+    return result
+
+
+def garment_validity(model, body, shape, z, resolution):
+    mesh = garment_mesh(model, body, shape, torch.as_tensor(z), resolution=resolution)
+    faces = int(len(mesh.faces))
+    return {"faces": faces, "valid": bool(faces >= MIN_FACES and plausible(model, body, shape, mesh))}
+
+
+def validity_summary(rows):
+    faces = [r["faces"] for r in rows if r["faces"]]
+    return {"valid": sum(r["valid"] for r in rows), "count": len(rows),
+            "empty_seeds": [r["seed"] for r in rows if r["faces"] == 0],
+            "invalid_seeds": [r["seed"] for r in rows if not r["valid"]],
+            "faces_min": min(faces) if faces else 0, "faces_median": float(np.median(faces)) if faces else 0.0}
 
 
 def interpolation_sheet(model, body, resolution, path):
@@ -191,13 +232,20 @@ def retargeting(model, body, z, resolution):
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--per-type", type=int, default=4)
-    parser.add_argument("--random", type=int, default=100)
+    parser.add_argument("--random", type=int, default=100, help="random codes: seeds 1..N")
     parser.add_argument("--resolution", type=int, default=256)
     parser.add_argument("--iterations", type=int, default=200, help="z-only optimisation steps per garment")
     parser.add_argument("--classes", default="upper,pants,skirt,shoes,hair")
+    parser.add_argument("--part", choices=("all", "random"), default="all",
+                        help="random: only the random codes, written into the earlier results")
+    parser.add_argument("--baseline", action="store_true",
+                        help="random codes also drawn as before (unbounded, one draw), for comparison")
     args = parser.parse_args()
     torch.set_num_threads(2)
     body = load_body_model()
+    if args.part == "random":
+        write_result("garment_model", merge_random_part(random_part(body, args)))
+        return
     result = {"per_type": args.per_type, "resolution": args.resolution, "random": args.random,
               "iterations": args.iterations, "classes": {}}
     for cls in args.classes.split(","):
@@ -206,8 +254,9 @@ def main():
         print(f"{cls}: reconstructing held-out garments", flush=True)
         rows = reconstruction(model, body, cls, args.per_type, args.resolution, args.iterations)
         entry = {"reconstruction": summarise(rows, cls), "rows": rows}
-        print(f"{cls}: random samples", flush=True)
-        entry["random_valid"] = random_validity(model, body, args.random, min(args.resolution, 128))
+        print(f"{cls}: random codes", flush=True)
+        entry["random_codes"] = random_codes(model, body, args.random, baseline=args.baseline)
+        entry["random_valid"] = entry["random_codes"]["valid"] / entry["random_codes"]["count"]
         if cls == "upper":
             entry["pc1_sleeve_r"] = correlation(model, rows, "sleeve")
             entry["interpolation_valid"] = interpolation_sheet(model, body, min(args.resolution, 192),
@@ -226,18 +275,46 @@ def main():
     write_result("garment_model", merge_earlier(result))
 
 
+def random_part(body, args):
+    """class -> `random_codes` of each class asked for."""
+    part = {}
+    for cls in args.classes.split(","):
+        print(f"{cls}: random codes", flush=True)
+        part[cls] = random_codes(load_garment_model(cls), body, args.random, baseline=args.baseline)
+        r = part[cls]
+        before = (f" (before: {r['unbounded_single_draw']['valid']}, invalid seeds "
+                  f"{r['unbounded_single_draw']['invalid_seeds']})" if "unbounded_single_draw" in r else "")
+        print(f"{cls}: {r['valid']} of {r['count']} valid, redrawn {r['redrawn_seeds']}{before}", flush=True)
+    return part
+
+
+def merge_random_part(part):
+    """The earlier results with each measured class's random codes (and its random_valid) replaced."""
+    earlier = earlier_results()
+    for cls, random in part.items():
+        entry = earlier["classes"].setdefault(cls, {})
+        entry["random_codes"] = random
+        entry["random_valid"] = random["valid"] / random["count"]
+    return {k: v for k, v in earlier.items() if k not in ("benchmark", "machine")}  # write_result adds them
+
+
 def merge_earlier(result):
     """Classes measured by an earlier run are kept (each with its own settings), so classes can be run one at a time."""
-    path = os.path.join(RESULTS, "garment_model.json")
-    if os.path.isfile(path):
-        with open(path) as handle:
-            earlier = json.load(handle)
-        for cls, entry in earlier.get("classes", {}).items():
-            entry.setdefault("settings",
-                             {k: earlier.get(k) for k in ("per_type", "resolution", "random", "iterations")})
-            entry.setdefault("machine", earlier.get("machine"))
-        result["classes"] = {**earlier.get("classes", {}), **result["classes"]}
+    result["classes"] = {**earlier_results()["classes"], **result["classes"]}
     return result
+
+
+def earlier_results():
+    """The recorded results, each class holding the settings and machine of the run that measured it."""
+    path = os.path.join(RESULTS, "garment_model.json")
+    if not os.path.isfile(path):
+        return {"classes": {}}
+    with open(path) as handle:
+        earlier = json.load(handle)
+    for entry in earlier.setdefault("classes", {}).values():
+        entry.setdefault("settings", {k: earlier.get(k) for k in ("per_type", "resolution", "random", "iterations")})
+        entry.setdefault("machine", earlier.get("machine"))
+    return earlier
 
 
 if __name__ == "__main__":

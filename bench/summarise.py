@@ -58,6 +58,74 @@ def photos_section(photos) -> list:
             f"Measured on {describe(photos['machine'])}.", ""]
 
 
+def avatar_section(avatar) -> list:
+    s = avatar["summary"]
+    rows = avatar["rows"]
+    skin = {p: 100 * s[f"inside_share_{p}_skinning_max"] for p in ("t-pose", "walk")}
+    pushed = {p: 100 * s[f"inside_share_{p}_max"] for p in ("t-pose", "walk")}
+    layered = [(r["name"], c, v) for r in rows for c, v in r["extract_again_mm"].items() if v["layered"]]
+    exact = [v for r in rows for v in r["extract_again_mm"].values() if not v["layered"]]
+    lines = ["## Avatar, repose, edit (`bench/bench_avatar.py`)", "",
+             f"{len(rows)} outfits (the example scan and {len(rows) - 1} wardrobe scans, `scan-fast`), each written "
+             "as `fit`, `repose` (t-pose, walk) and `edit` write it.", "",
+             "| measure | result | target |", "|---|---|---|"]
+    if "validator_errors" in s:
+        lines.append(f"| gltf-validator on {s['validated_files']} avatar.glb files | {s['validator_errors']} errors, "
+                     f"{s['validator_warnings']} warnings | 0, 0 |")
+    lines += [
+        f"| garment vertices > 3 mm inside the body after repose to t-pose / walk, worst outfit | "
+        f"{pushed['t-pose']:.2f} % / {pushed['walk']:.2f} % (skinning alone {skin['t-pose']:.2f} % / "
+        f"{skin['walk']:.2f} %) | ≤ 2 % |",
+        f"| repose to the fitted pose: largest vertex change | {s['repose_fitted_mm_max']:.1e} mm | ≤ 0.1 mm |",
+        f"| edit with no change (a code value set to its own): largest change | {s['edit_unchanged_mm_max']:.1e} mm "
+        "| ≤ 0.1 mm |",
+        f"| a garment extracted again from its code, as an edit does: not layered | "
+        f"{max(v['max'] for v in exact):.1e} mm largest ({len(exact)} garments) | |"]
+    if layered:
+        lines.append(f"| the same, garments the fit's layering lowered under another | "
+                     f"{min(v['share_within_0.1mm'] for _, _, v in layered):.0%}–"
+                     f"{max(v['share_within_0.1mm'] for _, _, v in layered):.0%} of vertices within 0.1 mm, up to "
+                     f"{max(v['max'] for _, _, v in layered):.0f} mm ({len(layered)} garments) | |")
+    lines += [
+        f"| writing the outfit folder (meshes, avatar.glb, viewer.html, turntable.gif, preview) | "
+        f"{s['save_seconds_median']:.1f} s median | |"]
+    if rows and "blender" in rows[0]:
+        worst = max(r["blender"]["weight_sum_error"] for r in rows)
+        lines.append(f"| Blender 3.4 import of the fits' avatars | {sum(r['blender']['armatures'] == 1 for r in rows)}"
+                     f" of {len(rows)} with one armature; vertex weights sum to 1 ± {worst:.0e} | |")
+    lines += ["", f"Measured on {describe(avatar['machine'])}.", ""]
+    return lines
+
+
+def random_codes_cell(entry) -> str:
+    """The garment table's random-codes cell: valid of seeds drawn as `sample --random` draws them, and before."""
+    r = entry.get("random_codes")
+    if not r:
+        return f"{entry['random_valid']:.0%}" if "random_valid" in entry else "–"
+    before = r.get("unbounded_single_draw")
+    return f"{r['valid']} of {r['count']}" + (f" (before: {before['valid']})" if before else "")
+
+
+def random_codes_notes(classes) -> list:
+    measured = {cls: e["random_codes"] for cls, e in classes.items() if "random_codes" in e}
+    if not measured:
+        return []
+    r = next(iter(measured.values()))
+    lines = [f"Random codes: seeds {r['seeds'][0]}–{r['seeds'][1]} of `smplicit-fit sample CLASS --random --seed S` "
+             f"at {r['resolution']}³ on the default body ({r['sampler']}); valid: at least {r.get('min_faces', 5000)} "
+             "faces, one main "
+             "component and a plausible extent. \"Before\": the same seeds as one draw from the whole Gaussian, "
+             "as `sample --random` drew them until the truncation."]
+    redrawn = [f"{cls} {', '.join(map(str, e['redrawn_seeds']))}" for cls, e in measured.items() if e["redrawn_seeds"]]
+    lines.append(f"Seeds whose first draw gave no garment and were drawn again: {'; '.join(redrawn) or 'none'}.")
+    before = [f"{cls} {', '.join(map(str, e['unbounded_single_draw']['invalid_seeds']))}"
+              for cls, e in measured.items() if e.get("unbounded_single_draw", {}).get("invalid_seeds")]
+    if before:
+        lines.append(f"Invalid before: {'; '.join(before)}.")
+    machines = {describe(e.get("machine")) for e in measured.values()}
+    return lines + [f"Measured on {', '.join(sorted(machines))}.", ""]
+
+
 def main():
     lines = ["# Measured numbers", "", "Written by `python bench/summarise.py` from `bench/results/*.json`; every",
              "number comes from the script named beside it, on the machine recorded in its JSON (2 cores).", ""]
@@ -96,10 +164,10 @@ def main():
     model = load("garment_model")
     if model:
         lines += ["## Garment models (`bench/bench_garment_model.py`)", "",
-                  "| class | held-out two-way distance | target | genus match | random samples valid | other |",
+                  "| class | held-out two-way distance | target | genus match | random codes valid | other |",
                   "|---|---|---|---|---|---|"]
         for cls, e in model["classes"].items():
-            r = e["reconstruction"]
+            r = e.get("reconstruction")
             other = []
             if "pc1_sleeve_r" in e:
                 other.append(f"PC1 vs sleeve r = {e['pc1_sleeve_r']:.2f}")
@@ -109,18 +177,24 @@ def main():
                 other.append(f"interpolation valid {e['interpolation_valid']:.0%}")
             if "retargeting_outside" in e:
                 other.append(f"retargeting outside body {min(e['retargeting_outside']):.1%} (worst of 5)")
-            genus = fmt(None if r['genus_match'] != r['genus_match'] else 100 * r['genus_match'], 0, '%')
-            lines.append(f"| {cls} | {r['mean_two_way_mm']:.2f} mm | ≤ {r['target_mm']} mm | {genus} | "
-                         f"{e['random_valid']:.0%} | {'; '.join(other)} |")
+            if r:
+                genus = fmt(None if r['genus_match'] != r['genus_match'] else 100 * r['genus_match'], 0, '%')
+                distance, target = f"{r['mean_two_way_mm']:.2f} mm", f"≤ {r['target_mm']} mm"
+            else:
+                genus = distance = target = "–"
+            lines.append(f"| {cls} | {distance} | {target} | {genus} | {random_codes_cell(e)} | {'; '.join(other)} |")
         lines.append("")
         for cls, e in model["classes"].items():
+            if "reconstruction" not in e:
+                continue
             per_type = ", ".join(f"{t} {v:.2f}" for t, v in e["reconstruction"]["per_type_mm"].items())
             settings = e.get("settings", {})
+            random = "" if "random_codes" in e else f"{settings.get('random')} random samples; "
             lines.append(f"- {cls} per type (mm): {per_type}; {settings.get('per_type')} held-out garments per type at "
-                         f"{settings.get('resolution')}³, {settings.get('iterations')} z steps; "
-                         f"{settings.get('random')} random samples; "
+                         f"{settings.get('resolution')}³, {settings.get('iterations')} z steps; {random}"
                          f"on {describe(e.get('machine', model.get('machine')))}")
         lines.append("")
+        lines += random_codes_notes(model["classes"])
     training = load("train")
     if training:
         lines += ["## Training cost (`bench/bench_train.py`)", "",
@@ -172,6 +246,9 @@ def main():
     for photos in (load("photos"), load("photos_truth_masks")):
         if photos:
             lines += photos_section(photos)
+    avatar = load("avatar")
+    if avatar:
+        lines += avatar_section(avatar)
     sizer = load(os.path.join("sizer-like", "report"))
     if sizer:
         lines += ["## Sizer-style benchmark (`smplicit-fit bench`)", "",

@@ -8,14 +8,14 @@ import sys
 from smplicit_fit import __version__
 from smplicit_fit.errors import InputError
 
-# name -> (module of this package, or None when not built yet; one-line help)
+# name -> (module of this package, one-line help)
 COMMANDS = {
     "fit": (".fit_cmd", "fit a body and separate garment meshes to a 3D scan (the main job)"),
     "photos": (".photos_cmd", "photo set -> cameras -> scan -> fit (photogrammetry to avatar)"),
     "bench": (".bench_cmd", "Sizer-style benchmark: make or read scans, fit, score against baselines, report"),
     "sample": (".sample_cmd", "generate a garment from the garment model (prototype, latent code, PCA edits)"),
-    "edit": (None, "change a fitted garment's cut or style, re-extract and re-pose it"),
-    "repose": (None, "pose a fitted outfit (body and garments) anew"),
+    "edit": (".edit_cmd", "change an outfit's garments (codes, prototypes, add, remove) or body; before/after"),
+    "repose": (".repose_cmd", "pose a fitted outfit (body and garments) anew: t-pose, walk, sit or a pose file"),
     "train": (".train_cmd", "train a garment model on the synthetic wardrobe"),
     "wardrobe": (".wardrobe_cmd", "synthesize procedural garments and labelled scans"),
     "body": (".body_cmd", "write the body model alone (shape, pose, preview)"),
@@ -63,9 +63,7 @@ def build_parser(command: str | None = None):
     for name, (module, summary) in COMMANDS.items():
         p = sub.add_parser(name, help=summary, description=summary)
         _common(p)
-        if module is None:
-            p.add_argument("rest", nargs=argparse.REMAINDER, help=argparse.SUPPRESS)
-        elif name == command:
+        if name == command:
             importlib.import_module(module, __package__).add_arguments(p)
     return parser
 
@@ -90,9 +88,6 @@ def main(argv=None) -> int:
         return 2
     args = parser.parse_args(argv)
     module, _ = COMMANDS[args.command]
-    if module is None:
-        print(f"smplicit-fit {args.command}: not built yet in this version", file=sys.stderr)
-        return 2
     try:
         with _sigterm_raises():
             return int(importlib.import_module(module, __package__).run(args) or 0)

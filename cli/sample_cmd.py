@@ -11,7 +11,8 @@ from smplicit_fit.body import load_body_model
 from smplicit_fit.errors import InputError
 from smplicit_fit.garment_classes import CLASSES
 from smplicit_fit.garments.generate import garment_mesh, pose_mesh
-from smplicit_fit.garments.model import load_garment_model
+from smplicit_fit.garments.model import TRUNCATION_SDS, load_garment_model
+from smplicit_fit.garments.sampling import random_code
 
 from .body_cmd import parse_key_values
 from .output import staged_output
@@ -23,7 +24,9 @@ def add_arguments(parser):
     which = parser.add_mutually_exclusive_group()
     which.add_argument("--prototype", help="a named prototype (see --list)")
     which.add_argument("--z", help="a latent code, comma separated")
-    which.add_argument("--random", action="store_true", help="a random draw from the stored latent distribution")
+    which.add_argument("--random", action="store_true",
+                       help=f"a random draw from the stored latent distribution (each PCA coordinate within "
+                            f"{TRUNCATION_SDS:g} sd, drawn again where it gives no garment; --seed picks it)")
     parser.add_argument("--pca", nargs="*", default=[], metavar="K=V",
                         help="move along PCA direction K by V standard deviations")
     parser.add_argument("--shape", nargs="*", default=[], metavar="K=V", help="body shape values")
@@ -36,7 +39,8 @@ def add_arguments(parser):
     parser.add_argument("--force", action="store_true", help="replace an existing --out folder")
 
 
-def choose_code(model, args) -> np.ndarray:
+def choose_code(model, args, body, shape) -> np.ndarray:
+    """The code (Z,) the arguments ask for; a --random one is checked to give a garment on the shaped body."""
     latent = model.latent
     if args.z:
         try:
@@ -46,7 +50,7 @@ def choose_code(model, args) -> np.ndarray:
         if len(z) != model.z_dim:
             raise InputError(f"--z has {len(z)} values; the {model.cls} model takes {model.z_dim}")
     elif args.random:
-        z = latent.sample(np.random.default_rng(args.seed))[0]
+        z = random_code(model, body, shape, np.random.default_rng(args.seed), resolution=args.resolution)
     elif args.prototype:
         if args.prototype not in latent.prototypes:
             raise InputError(f"no prototype {args.prototype!r}; the {model.cls} model has "
@@ -81,7 +85,7 @@ def run(args):
         shape = body.shape_from_dict(parse_key_values(args.shape))
     except ValueError as error:
         raise InputError(str(error))
-    z = choose_code(model, args)
+    z = choose_code(model, args, body, shape)
     with staged_output(args.out, args.force) as staging:
         mesh = garment_mesh(model, body, shape, torch.as_tensor(z), resolution=args.resolution)
         if len(mesh.faces) == 0:

@@ -5,7 +5,9 @@
     body.ply      the posed body in the scan's frame
     <class>.ply   each garment posed in the scan's frame
     canonical/    body and garments in their canonical poses (T-pose; A*-pose for pants and skirts)
-    avatar.glb    body and garments in one file for Blender or three.js
+    avatar.glb    the rigged avatar (glTF 2.0: skeleton, skinned body and garments, a clip; metres, +Y up)
+    viewer.html   the avatar in a self-contained three.js page (opens offline with a double-click)
+    turntable.gif the dressed avatar turning once
     preview.png   front, side and back: the scan beside the fit
     labels.npy    the per-vertex labels the fit used (given or found), in the scan's vertex order
     (from photos, also scan.ply, the coloured person surface fitted; sfm/, the cameras; masks/: fit_photos)
@@ -77,6 +79,21 @@ class Outfit:
                 return g
         raise KeyError(cls)
 
+    def repose(self, pose, body_model=None, push: bool = True) -> "Outfit":
+        """This outfit in another pose: a name ('t-pose', 'walk', ...), a pose file, or a (1, J, 3) tensor
+        (`editing.repose`). body_model: the loaded BodyModel, where the caller has it."""
+        from .editing.repose import repose
+
+        return repose(self, pose, body_model, push)
+
+    def edit(self, edits=None, body_model=None, models=None, seed: int = 0, **changes) -> "Outfit":
+        """This outfit with its garments or body changed (`editing.edit.Edits`; or its fields as keywords,
+        e.g. prototype={"upper": "hoodie"}, body={"height": 1.80}). models: {class: GarmentModel} where the
+        outfit was fitted with its own; seed: for `add={"skirt": "random"}`."""
+        from .editing.edit import Edits, edit
+
+        return edit(self, edits if edits is not None else Edits(**changes), body_model, models, seed)
+
     def record(self) -> dict:
         return {
             "format": FORMAT,
@@ -93,27 +110,31 @@ class Outfit:
             **self.info,
         }
 
-    def save(self, folder: str, preview_scan=None) -> None:
-        """Write the folder's files (into an existing, empty folder; the CLI stages and renames it)."""
+    def save(self, folder: str, preview_scan=None, preview=None) -> None:
+        """Write the folder's files (into an existing, empty folder; the CLI stages and renames it). preview:
+        the picture for preview.png (RGB array) where it is not the default (`preview(preview_scan)`)."""
+        from .avatar.files import write_avatar_files
+
         os.makedirs(os.path.join(folder, "canonical"), exist_ok=True)
         _mesh(self.body_vertices, self.body_faces, self.body_colours).export(os.path.join(folder, "body.ply"))
         _mesh(self.body_canonical, self.body_faces, self.body_colours).export(
             os.path.join(folder, "canonical", "body.ply"))
-        scene = trimesh.Scene()
-        scene.add_geometry(_coloured(self.body_vertices, self.body_faces, render.PALETTE["skin"], self.body_colours),
-                           geom_name="body")
         for g in self.garments:
             _mesh(g.vertices, g.faces, g.colours).export(os.path.join(folder, f"{g.cls}.ply"))
             trimesh.Trimesh(g.canonical_vertices, g.canonical_faces, process=False).export(
                 os.path.join(folder, "canonical", f"{g.cls}.ply")
             )
-            scene.add_geometry(_coloured(g.vertices, g.faces, render.PALETTE[g.cls], g.colours), geom_name=g.cls)
-        scene.export(os.path.join(folder, "avatar.glb"))
+        write_avatar_files(self, folder, title=self.title())
         if self.labels is not None:
             np.save(os.path.join(folder, "labels.npy"), np.asarray(self.labels, np.uint8))
         with open(os.path.join(folder, "outfit.json"), "w") as handle:
             json.dump(self.record(), handle, indent=2)
-        render.save_png(os.path.join(folder, "preview.png"), self.preview(preview_scan))
+        render.save_png(os.path.join(folder, "preview.png"), self.preview(preview_scan) if preview is None else preview)
+
+    def title(self) -> str:
+        """A name for the outfit's pages: its source's file or folder name."""
+        source = str(self.info.get("source", "")).rstrip("/\\")
+        return os.path.basename(source) or "outfit"
 
     def preview(self, scan=None, height=420) -> np.ndarray:
         """Front, side and back of the scan (labels as colours) beside the same views of the fit."""
@@ -203,15 +224,6 @@ def _mesh(vertices, faces, colours=None):
     if colours is None:
         return trimesh.Trimesh(vertices, faces, process=False)
     return trimesh.Trimesh(vertices, faces, vertex_colors=np.asarray(colours, np.uint8), process=False)
-
-
-def _coloured(vertices, faces, colour, colours=None):
-    """A mesh for avatar.glb: its vertex colours, or one colour (the class's) for the whole mesh."""
-    if colours is not None:
-        return _mesh(vertices, faces, colours)
-    mesh = trimesh.Trimesh(vertices, faces, process=False)
-    mesh.visual.face_colors = np.array([*colour, 255], dtype=np.uint8)
-    return mesh
 
 
 def _vertex_colours(mesh):

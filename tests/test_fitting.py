@@ -24,6 +24,8 @@ from smplicit_fit.scans import read_scan, write_scan_ply
 from smplicit_fit.wardrobe import scans
 from smplicit_fit.wardrobe.scan_folder import write_scan_folder
 
+from .mesh_checks import validator_problems
+
 pytestmark = pytest.mark.slow  # every test here fits a scan (the module's fixtures share one fit)
 
 TINY = os.path.join(os.path.dirname(__file__), "data", "tiny.toml")
@@ -203,6 +205,11 @@ def test_cli_fit_writes_an_outfit(scan_folder, tmp_path):
     assert "preview.png" in result.stdout
     for name in ("body.ply", "upper.ply", "pants.ply", "avatar.glb", "canonical/upper.ply", "labels.npy"):
         assert (out / name).exists(), name
+
+
+def test_the_fits_avatar_passes_the_gltf_validator(fitted, tmp_path):
+    fitted.save(str(tmp_path))
+    assert validator_problems(tmp_path / "avatar.glb") == []
 
 
 def _bare_chest(scan):

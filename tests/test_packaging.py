@@ -20,6 +20,8 @@ import smplicit_fit
 
 ROOT = Path(__file__).resolve().parent.parent
 BUILD_FILES = ("setup.cfg", "pyproject.toml", "MANIFEST.in", "README.md")  # what setup.cfg reads besides the packages
+# Modules of Blender's own Python: avatar/blender_check.py runs inside Blender (`blender -b --python`), never here.
+BLENDER_OWN = ("bpy", "mathutils")
 SHORTER = {"iterations": 2, "evaluations": 6, "starts": 2}  # the short recipe's caps on each stage's work
 
 
@@ -75,7 +77,7 @@ def test_every_imported_package_is_declared():
                 imported.setdefault(name.split(".")[0], path.relative_to(ROOT))
     providers = importlib.metadata.packages_distributions()
     undeclared = {module: str(where) for module, where in imported.items()
-                  if module not in sys.stdlib_module_names and module != "smplicit_fit"
+                  if module not in sys.stdlib_module_names and module not in ("smplicit_fit", *BLENDER_OWN)
                   and not {_canonical(d) for d in providers.get(module, [module])} & declared}
     assert not undeclared, f"imported but not in setup.cfg install_requires or an extra: {undeclared}"
 
@@ -209,5 +211,5 @@ def test_the_sdist_holds_what_a_build_needs(tmp_path):
         packed = set(archive.namelist())
     expected = {f"smplicit_fit/cli/{p.name}" for p in (ROOT / "cli").glob("*.py")}
     expected |= {str(p.relative_to(ROOT)) for p in (ROOT / "smplicit_fit").rglob("*") if p.is_file()
-                 and "__pycache__" not in p.parts and p.suffix in (".py", ".toml", ".pt", ".json")}
+                 and "__pycache__" not in p.parts and p.suffix in (".py", ".toml", ".pt", ".json", ".js")}
     assert expected <= packed, sorted(expected - packed)

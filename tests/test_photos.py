@@ -25,6 +25,8 @@ from smplicit_fit.geometry.transforms import similarity_transform
 from smplicit_fit.outfit import Outfit
 from smplicit_fit.wardrobe import photos, scans
 
+from .mesh_checks import validator_problems
+
 # A coarser scan than the CLI's (the photos do not depend on how fine it is), rendered small.
 QUICK_SCAN = scans.ScanOptions(noise=0.0, holes=0, views=12, ray_spacing=0.008, poisson_depth=7,
                                target_vertices=10_000)
@@ -127,6 +129,11 @@ def test_photos_writes_the_outfit_folder(fitted):
     assert len(np.load(out / "labels.npy")) == len(_vertices(out / "scan.ply"))
     with Image.open(out / "masks" / "view_000.png") as mask:
         assert mask.size == (480, 640)
+
+
+@pytest.mark.slow
+def test_photos_avatar_passes_the_gltf_validator(fitted):
+    assert validator_problems(fitted / "avatar.glb") == []
 
 
 @pytest.mark.slow

@@ -128,11 +128,6 @@ def test_existing_output_is_refused_without_force(tmp_path):
     assert (out / "keep.txt").read_text() == "mine"
 
 
-def test_unbuilt_commands_say_so():
-    result = _run_cli("edit", "outfit/")
-    assert result.returncode == 2 and "not built" in result.stderr
-
-
 def test_help_lists_every_command():
     result = _run_cli("--help")
     listed = {line.split()[0] for line in result.stdout.splitlines() if line.startswith("    ") and line.split()}

@@ -13,7 +13,7 @@ import torch
 
 from ..errors import InputError
 from ..geometry.transforms import rotation_between_torch
-from .base import BodyModel, BodyOutput, UVLayout
+from .base import BodyModel, BodyOutput, Rig, UVLayout
 from .joints import FITTING_JOINTS
 from .parts import parts_from_weights
 
@@ -270,6 +270,27 @@ class AnnyBody(BodyModel):
         if transl is not None:
             joints = joints + transl.to(self.dtype).expand(batch, 3)[:, None, :]
         return BodyOutput(vertices=vertices, joints=joints, transforms=transforms)
+
+    def rig(self, shape, poses, transl=None) -> Rig:
+        """Anny's own 104 bones, bound in its rest (the A-pose, root where Anny's data puts it): Anny skins its
+        rest vertices with bone_poses @ inv(rest_bone_poses), so those two, turned into the canonical frame,
+        are the rig's bind and posed world transforms, and its weights the skin weights as they are."""
+        with torch.no_grad():
+            shape = shape.to(self.dtype)
+            rest_vertices, rest_bone_poses, world_t, local_t = self._shape_terms(shape)
+            poses = poses.to(self.dtype)
+            count = poses.shape[0]
+            delta = self._bone_deltas(poses, world_t.expand(count, -1, -1, -1), local_t.expand(count, -1, -1, -1))
+            _, bone_poses = self.model.get_bone_transforms(delta, rest_bone_poses.expand(count, -1, -1, -1))
+            frame = torch.eye(4, dtype=self.dtype)
+            frame[:3, :3] = self.to_canonical
+            world = frame @ bone_poses
+            if transl is not None:
+                world[..., :3, 3] += transl.to(self.dtype).reshape(1, 1, 3)
+            parents = [int(p) for p in self.model.bone_parents]
+            return Rig(list(self.bone_labels), [-1] + parents[1:], (frame @ rest_bone_poses[0]).double().numpy(),
+                       world.double().numpy(), self.weights.double().numpy(),
+                       (rest_vertices[0] @ self.to_canonical.T).double().numpy())
 
     def rest_pose(self, shape):
         """Anny's own A-pose (all deltas identity) as a pose relative to the T-pose: R_user = A_p R_T^T A_p^T."""

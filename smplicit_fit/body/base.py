@@ -26,6 +26,19 @@ class BodyOutput(NamedTuple):
     transforms: torch.Tensor  # (B, V, 3, 4) per-vertex skinning maps from the shaped rest pose to this pose
 
 
+class Rig(NamedTuple):
+    """A body as a skeleton and skin weights, the way a glTF or Blender character is built: every vertex is
+    sum_b weights[v, b] * world[b] @ inv(bind_world[b]) @ bind_vertices[v], with bones in parent-first order.
+    All in the canonical frame (metres, y up, facing +z); `world` carries the translation."""
+
+    bone_names: list  # (N,) the body model's own bone (joint) names, sides as Blender reads them
+    parents: list  # (N,) index of each bone's parent, -1 for the root
+    bind_world: np.ndarray  # (N, 4, 4) rigid world transforms of the bones in the bind pose
+    world: np.ndarray  # (K, N, 4, 4) rigid world transforms of the bones in each of K poses
+    weights: np.ndarray  # (V, N) skin weights of the body's vertices, rows summing to 1
+    bind_vertices: np.ndarray  # (V, 3) the shaped body in the bind pose: where `forward`'s maps start
+
+
 class UVLayout(NamedTuple):
     coords: np.ndarray  # (T, 2) texture coordinates in [0, 1], v up
     faces: np.ndarray  # (F, 3) texture-coordinate indices of each mesh face
@@ -62,6 +75,12 @@ class BodyModel(torch.nn.Module):
     def rest_pose(self, shape: torch.Tensor) -> torch.Tensor:
         """The model's own rest pose as a pose (B, J, 3); zeros where the rest pose is the T-pose."""
         return self.zero_pose(shape.shape[0])
+
+    def rig(self, shape: torch.Tensor, poses: torch.Tensor, transl: torch.Tensor | None = None) -> Rig:
+        """The shaped body (1, S) as a skeleton, posed in each of poses (K, J, 3) with transl (1, 3): what a
+        rigged avatar file holds. It is bound where `forward`'s per-vertex maps start (BodyOutput.transforms),
+        so that a surface unposed with those maps is in the bind pose; the first pose is reproduced exactly."""
+        raise NotImplementedError
 
     # --- shared -------------------------------------------------------------------------------------------
     @property

@@ -14,6 +14,8 @@ from ..geometry.transforms import apply_affine, invert_affine
 # maps are averaged over the surface out to SEAM_BLEND_RADIUS from such edges.
 SEAM_STRETCH = 1.5
 SEAM_BLEND_RADIUS = 0.03  # metres
+# Skin weights that differ by more than this (L1, of 2 at most) across an edge come from different bones.
+SEAM_WEIGHT_JUMP = 1.0
 
 
 def nearest_vertices(vertices: torch.Tensor, points: torch.Tensor) -> torch.Tensor:
@@ -96,31 +98,65 @@ def surface_pose_maps(canonical_vertices: torch.Tensor, vertex_maps: torch.Tenso
     right leg on the other and opened from hip to hem when the legs moved from A* to A (flared prototype at
     256^3: 679 edges stretched over twice their canonical length, up to 21x); a T-shirt's armpits and long
     hair over the shoulders opened the same way. So within SEAM_BLEND_RADIUS of such edges
-    (measured along the surface) the maps are averaged by a lazy random walk over the mesh's edges, the
-    vertices beyond held as they are, with enough steps to spread that far whatever the mesh's resolution:
-    every vertex elsewhere moves exactly as its nearest body vertex's map says."""
+    (measured along the surface) the maps are averaged (`blend_near_seams`): every vertex elsewhere moves
+    exactly as its nearest body vertex's map says."""
     with torch.no_grad():
         points = torch.as_tensor(vertices, dtype=canonical_vertices.dtype)[None]
         nearest = nearest_vertices(canonical_vertices[None], points)
         maps = gather_vertex_transforms(vertex_maps[None], nearest)[0].numpy().astype(np.float64)
     if len(faces) == 0:
         return maps
+    edges = _edges(faces)
     posed = apply_affine(maps, vertices)
-    edges = faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2)  # each edge once per face it bounds
     length = np.linalg.norm(vertices[edges[:, 0]] - vertices[edges[:, 1]], axis=1)
     seam = np.linalg.norm(posed[edges[:, 0]] - posed[edges[:, 1]], axis=1) > SEAM_STRETCH * length
-    if not seam.any():
-        return maps
-    edge = max(float(np.median(length)), 1e-6)  # metres
+    return blend_near_seams(maps.reshape(-1, 12), vertices, faces, edges[seam]).reshape(-1, 3, 4)
+
+
+def surface_weights(canonical_vertices: np.ndarray, vertex_weights: np.ndarray, vertices: np.ndarray,
+                    faces: np.ndarray) -> np.ndarray:
+    """Skin weights (V, N) for a canonical surface (a garment) lying on the canonical body, for a rigged avatar:
+    each vertex its nearest body vertex's weights (canonical_vertices (B, 3), vertex_weights (B, N)), as
+    `surface_pose_maps` takes its maps, and averaged the same way near the edges whose ends take their
+    weights from different bones (more than half the weight changes hands: a skirt's midline between the
+    legs, an armpit, hair on the shoulders), where any pose that moves those bones apart would tear it."""
+    nearest = cKDTree(canonical_vertices).query(vertices, workers=-1)[1]
+    vertex_weights = np.asarray(vertex_weights, np.float64)
+    used = np.flatnonzero(vertex_weights[np.unique(nearest)].any(0))  # the bones this surface can follow
+    table = vertex_weights[:, used]
+    weights = np.zeros((len(vertices), vertex_weights.shape[1]))
+    if len(faces) == 0:
+        weights[:, used] = table[nearest]
+        return weights
+    # Edges compared once per pair of body vertices they take their weights from (most share one).
+    pairs, inverse = np.unique(nearest[_edges(faces)], axis=0, return_inverse=True)
+    jump = np.abs(table[pairs[:, 0]] - table[pairs[:, 1]]).sum(1) > SEAM_WEIGHT_JUMP
+    weights[:, used] = blend_near_seams(table[nearest], vertices, faces, _edges(faces)[jump[inverse.ravel()]])
+    return weights
+
+
+def blend_near_seams(values: np.ndarray, vertices: np.ndarray, faces: np.ndarray, seam_edges: np.ndarray) -> np.ndarray:
+    """Per-vertex values (V, K) averaged over the surface out to SEAM_BLEND_RADIUS from the seam edges (E, 2)
+    by a lazy random walk over the mesh's edges, the vertices beyond held as they are, with enough steps to
+    spread that far whatever the mesh's resolution."""
+    if len(seam_edges) == 0:
+        return values
+    edges = _edges(faces)
+    edge = max(float(np.median(np.linalg.norm(vertices[edges[:, 0]] - vertices[edges[:, 1]], axis=1))), 1e-6)
     surface = trimesh.Trimesh(vertices, faces, process=False)
     average = trimesh.smoothing.laplacian_calculation(surface, equal_weight=True).tocsr()
     blended = np.zeros(len(vertices), bool)
-    blended[edges[seam].ravel()] = True
+    blended[np.asarray(seam_edges).ravel()] = True
     for _ in range(int(np.ceil(SEAM_BLEND_RADIUS / edge))):  # one ring of neighbours per edge length
         blended |= (average @ blended) > 0
-    rows, flat = average[blended], maps.reshape(-1, 12)
+    rows, flat = average[blended], np.array(values, np.float64)
     # A step stays with probability 1/2 or moves to a neighbour about one edge away: the walk's spread after
     # n steps is about edge * sqrt(n / 2).
     for _ in range(int(np.ceil(2 * (SEAM_BLEND_RADIUS / edge) ** 2))):
         flat[blended] = 0.5 * flat[blended] + 0.5 * (rows @ flat)
-    return flat.reshape(-1, 3, 4)
+    return flat
+
+
+def _edges(faces: np.ndarray) -> np.ndarray:
+    """(3F, 2) vertex pairs: each edge once per face it bounds."""
+    return faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2)

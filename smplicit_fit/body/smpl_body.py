@@ -12,7 +12,7 @@ import numpy as np
 import torch
 
 from ..errors import InputError
-from .base import BodyModel, BodyOutput, UVLayout
+from .base import BodyModel, BodyOutput, Rig, UVLayout
 from .joints import FITTING_JOINTS
 from .parts import parts_from_weights
 
@@ -120,6 +120,7 @@ class SMPLBody(BodyModel):
             raise InputError(
                 f"{path}: expected {len(joint_names)} joints for {kind.upper()}, found {self.num_model_joints}"
             )
+        self.joint_names_all = joint_names
         weights = self.lbs_weights.cpu().numpy()
         self.part_labels = parts_from_weights(weights, [_joint_part(n) for n in joint_names])
         if "vt" in data and "ft" in data:
@@ -159,3 +160,33 @@ class SMPLBody(BodyModel):
         # The maps act on the shaped template; pose-corrective offsets are added on the body only.
         vertices = (blend[..., :3] @ v_rest[..., None])[..., 0] + blend[..., 3]
         return BodyOutput(vertices=vertices, joints=posed_joints[:, : len(FITTING_JOINTS)], transforms=blend)
+
+    def rig(self, shape, poses, transl=None) -> Rig:
+        """The model's own joints, bound in the T-pose with the first pose's corrective offsets in the bind
+        vertices (a skin cannot carry pose-dependent offsets: this makes the first pose exact)."""
+        from smplx.lbs import batch_rigid_transform, batch_rodrigues, blend_shapes, vertices2joints
+
+        with torch.no_grad():
+            shape, poses = shape.to(self.dtype)[:1], poses.to(self.dtype)
+            count = poses.shape[0]
+            full = torch.cat([poses, poses.new_zeros(count, self.num_model_joints - poses.shape[1], 3)], dim=1)
+            v_shaped = self.v_template + blend_shapes(shape, self.shapedirs)
+            rest_joints = vertices2joints(self.J_regressor, v_shaped)  # (1, N, 3)
+            rotations = batch_rodrigues(full.reshape(-1, 3)).reshape(count, -1, 3, 3)
+            posed_joints, _ = batch_rigid_transform(rotations, rest_joints.expand(count, -1, -1), self.parents,
+                                                    dtype=self.dtype)
+            # World rotations down the chain; the translations are the posed joints.
+            world = torch.zeros(count, self.num_model_joints, 4, 4, dtype=self.dtype)
+            world[..., 3, 3] = 1.0
+            chain = [rotations[:, 0]]
+            for j in range(1, self.num_model_joints):
+                chain.append(chain[int(self.parents[j])] @ rotations[:, j])
+            world[..., :3, :3] = torch.stack(chain, 1)
+            world[..., :3, 3] = posed_joints + (0 if transl is None else transl.to(self.dtype).reshape(1, 1, 3))
+            bind = torch.eye(4, dtype=self.dtype).repeat(self.num_model_joints, 1, 1)
+            bind[:, :3, 3] = rest_joints[0]
+            pose_feature = (rotations[:1, 1:] - torch.eye(3, dtype=self.dtype)).reshape(1, -1)
+            bind_vertices = v_shaped[0] + (pose_feature @ self.posedirs).reshape(-1, 3)
+            parents = [-1] + [int(p) for p in self.parents[1:]]
+            return Rig(list(self.joint_names_all), parents, bind.double().numpy(), world.double().numpy(),
+                       self.lbs_weights.double().numpy(), bind_vertices.double().numpy())

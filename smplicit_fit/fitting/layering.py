@@ -26,37 +26,60 @@ def tuck_under(garments: dict, body_vertices: np.ndarray, body_faces: np.ndarray
     body, given the scan's fitting points (N, 3) and their labels (N,). Garments that nothing covers get
     zeros. Each lowering is spread `spread` rings over the garment's own mesh (never made smaller), so that
     edges where the scan's labels change are dented smoothly, not torn vertex by vertex."""
-    body = trimesh.Trimesh(body_vertices, body_faces, process=False)
-    normals = np.asarray(body.vertex_normals)
-    body_tree = cKDTree(body_vertices)
-    edges = body.edges_unique
-    nearest_body, height = {}, {}
-    for cls, (vertices, _) in garments.items():
-        _, k = body_tree.query(vertices, workers=-1)
-        nearest_body[cls] = k
-        height[cls] = ((vertices - body_vertices[k]) * normals[k]).sum(1)
-    inner = {cls: _inner_heights(nearest_body[cls], height[cls], len(body_vertices), edges) for cls in garments}
     scan_label = labels[cKDTree(points).query(np.concatenate([v for v, _ in garments.values()]), workers=-1)[1]]
     under = dict(zip(garments, np.split(scan_label, np.cumsum([len(v) for v, _ in garments.values()])[:-1])))
-    # excess[a, b]: how far each vertex of a comes out of b's inner side where the scan shows b (0 elsewhere).
+    covered = {(cls, outer): under[cls] == LABELS[outer] for cls in garments for outer in garments if outer != cls}
+    return lower_under(garments, body_vertices, body_faces, covered, None, gap, spread)
+
+
+def lower_under(garments: dict, body_vertices: np.ndarray, body_faces: np.ndarray, covered: dict,
+                order: set | None = None, gap: float = GAP, spread: int = 3, fill_rounds: int = 2) -> dict:
+    """{class: (V, 3) displacement} lowering each garment (posed meshes {class: (vertices, faces)}) to `gap`
+    under the inner side of the garments worn over it, where covered[(cls, outer)] ((V,) bool) says its
+    vertices lie under `outer`. order: the (inner, outer) pairs to apply; None: for each pair the order that
+    lowers more vertices (the scan's labels decide). fill_rounds: how far (rings of body vertices) an outer
+    garment counts as covering beyond the body vertices nearest to its own (`_inner_heights`)."""
+    body = trimesh.Trimesh(body_vertices, body_faces, process=False)
+    normals = np.asarray(body.vertex_normals)
+    nearest_body, height = body_heights(garments, body_vertices, normals)
+    edges = body.edges_unique
+    inner = {cls: _inner_heights(nearest_body[cls], height[cls], len(body_vertices), edges, fill_rounds)
+             for cls in garments}
+    # excess[a, b]: how far each vertex of a comes out of b's inner side where it lies under b (0 elsewhere).
     floor = {cls: np.minimum(height[cls], FLOOR) for cls in garments}  # a vertex is never lowered below it
     excess = {}
     for cls in garments:
         for outer in garments:
             if outer != cls:
-                limit = np.where(under[cls] == LABELS[outer], inner[outer][nearest_body[cls]] - gap, np.inf)
+                limit = np.where(covered[cls, outer], inner[outer][nearest_body[cls]] - gap, np.inf)
                 excess[cls, outer] = np.maximum(height[cls] - np.maximum(limit, floor[cls]), 0.0)
     out = {}
     for cls, (vertices, faces) in garments.items():
         lower = np.zeros(len(vertices))
         for outer in garments:
-            # One order per pair: the one with more vertices to lower.
-            if outer != cls and np.count_nonzero(excess[cls, outer]) > np.count_nonzero(excess[outer, cls]):
+            if outer == cls:
+                continue
+            if order is None:  # one order per pair: the one with more vertices to lower
+                applies = np.count_nonzero(excess[cls, outer]) > np.count_nonzero(excess[outer, cls])
+            else:
+                applies = (cls, outer) in order
+            if applies:
                 lower = np.maximum(lower, excess[cls, outer])
         lower = _spread(lower, faces, spread)
         lower = np.minimum(lower, height[cls] - floor[cls])
         out[cls] = -lower[:, None] * normals[nearest_body[cls]]
     return out
+
+
+def body_heights(garments: dict, body_vertices: np.ndarray, normals: np.ndarray):
+    """({class: (V,) nearest body vertex}, {class: (V,) height over it along its normal}) of posed garments."""
+    body_tree = cKDTree(body_vertices)
+    nearest_body, height = {}, {}
+    for cls, (vertices, _) in garments.items():
+        _, k = body_tree.query(vertices, workers=-1)
+        nearest_body[cls] = k
+        height[cls] = ((vertices - body_vertices[k]) * normals[k]).sum(1)
+    return nearest_body, height
 
 
 def _inner_heights(nearest, height, count, edges, fill_rounds=2) -> np.ndarray:

@@ -19,6 +19,13 @@ from .network import GarmentDecoder
 WEIGHTS_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "weights")
 LATENT_DIMS = {"upper": (6, 12), "pants": (6, 12), "skirt": (6, 12), "shoes": (2, 2), "hair": (6, 12)}
 CLUSTERS = {"upper": 500, "pants": 500, "skirt": 500, "shoes": 100, "hair": 500}
+# Random codes keep each PCA coordinate within this many standard deviations (`LatentSpace.sample`). The
+# record keeps no training code, only the types' mean codes (prototypes): these lie within 1.9 sd on every
+# component of every class. Of the unbounded draws of seeds 1-100 (`sample --random` before), 5 of 500 gave
+# no garment at 256^3 (upper 3, 13, 55; pants 26; skirt 84) and one a torn shoe (26), each with a coordinate
+# at 2.4-3.3 sd. Truncated at 2.5 sd, the first draws of pants 26 and skirt 84 still gave none; at 2 sd every
+# first draw gave a garment, and all 500 are valid (bench/bench_garment_model.py --part random --baseline).
+TRUNCATION_SDS = 2.0
 
 
 @dataclass
@@ -64,8 +71,29 @@ class LatentSpace:
         """Inverse covariance, for Mahalanobis priors on codes."""
         return np.linalg.inv(self.covariance)
 
-    def sample(self, rng: np.random.Generator, count: int = 1, scale: float = 1.0) -> np.ndarray:
-        return rng.multivariate_normal(self.mean, self.covariance * scale**2, size=count)
+    def standardised(self, codes: np.ndarray) -> np.ndarray:
+        """Codes (N, Z) in the PCA basis, each coordinate in standard deviations of its component (N, Z)."""
+        return (np.asarray(codes) - self.mean) @ self.components.T / np.sqrt(np.maximum(self.variances, 1e-12))
+
+    def sample(self, rng: np.random.Generator, count: int = 1, scale: float = 1.0,
+               truncation: float | None = TRUNCATION_SDS) -> np.ndarray:
+        """Codes (count, Z) from the fitted Gaussian, each PCA coordinate within `truncation` standard
+        deviations (times `scale`); coordinates beyond are drawn again, from the same rng.
+
+        The training codes cluster by type (the prototypes), and the Gaussian's far tails lie beyond every
+        cluster: there the decoder gives no garment, or a torn one. truncation=None draws the whole,
+        unbounded Gaussian (`multivariate_normal`, as codes were drawn before the truncation)."""
+        if truncation is None:
+            return rng.multivariate_normal(self.mean, self.covariance * scale**2, size=count)
+        if not truncation > 0:
+            raise ValueError(f"truncation must be a positive number of standard deviations, got {truncation}")
+        coordinates = rng.standard_normal((count, len(self.mean)))
+        beyond = np.abs(coordinates) > truncation
+        while beyond.any():  # rejection per coordinate: the truncated normal, exactly
+            coordinates[beyond] = rng.standard_normal(int(beyond.sum()))
+            beyond = np.abs(coordinates) > truncation
+        spread = scale * np.sqrt(np.maximum(self.variances, 0.0))
+        return self.mean + (coordinates * spread) @ self.components
 
 
 class GarmentModel(torch.nn.Module):

@@ -26,3 +26,9 @@ class MeshDistance:
         """Negative inside."""
         distance = self.unsigned(points)
         return np.where(self.inside(points), -distance, distance)
+
+    def closest(self, points: np.ndarray):
+        """(closest points on the mesh (N, 3), the unit normals of the faces they lie on (N, 3))."""
+        query = o3d.core.Tensor(np.ascontiguousarray(points, dtype=np.float32))
+        answer = self.scene.compute_closest_points(query)
+        return answer["points"].numpy().astype(np.float64), answer["primitive_normals"].numpy().astype(np.float64)
