@@ -1,5 +1,7 @@
 """`smplicit-fit edit OUTFIT --out DIR [edits]`: garments changed through their models, or the body, with a
 before/after preview; outfit.json keeps the history of edits."""
+import numpy as np
+
 from smplicit_fit import render
 from smplicit_fit.editing.edit import parse_edits
 from smplicit_fit.garments.model import read_garment_models
@@ -40,7 +42,10 @@ def run(args):
     models = read_garment_models(args.models) if args.models else None
     edited = outfit.edit(edits, models=models, seed=args.seed)
     progress.say(f"edited: {edits.record() or 'no changes'}")
-    before, after = outfit.preview(), edited.preview()
+    # One frame for both, so that a taller body looks taller.
+    (lo_a, hi_a), (lo_b, hi_b) = outfit.canonical_bounds(), edited.canonical_bounds()
+    bounds = (np.minimum(lo_a, lo_b), np.maximum(hi_a, hi_b))
+    before, after = outfit.preview(bounds=bounds), edited.preview(bounds=bounds)
     with staged_output(args.out, args.force) as staging:
         edited.save(staging, preview=render.contact_sheet([before, after], columns=2,
                                                           captions=["before", "after"]))

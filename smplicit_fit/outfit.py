@@ -136,8 +136,9 @@ class Outfit:
         source = str(self.info.get("source", "")).rstrip("/\\")
         return os.path.basename(source) or "outfit"
 
-    def preview(self, scan=None, height=420) -> np.ndarray:
-        """Front, side and back of the scan (labels as colours) beside the same views of the fit."""
+    def preview(self, scan=None, height=420, bounds=None) -> np.ndarray:
+        """Front, side and back of the scan (labels as colours) beside the same views of the fit. bounds: the
+        (lo, hi) canonical-frame box to frame (default: what is drawn), e.g. two outfits' for the same scale."""
         fit = [render.Drawable(self.body_vertices, self.body_faces, color=render.PALETTE["skin"],
                                vertex_colors=self.body_colours)]
         fit += [render.Drawable(g.vertices, g.faces, color=render.PALETTE[g.cls], vertex_colors=g.colours)
@@ -151,12 +152,20 @@ class Outfit:
         # Views are taken in the canonical frame, so the scan's frame is undone for rendering.
         to_canonical = np.linalg.inv(self.to_scan)
         groups = [[_in_frame(d, to_canonical) for d in group] for group in drawables]
-        corners = np.concatenate([d.vertices for group in groups for d in group])
-        bounds = (corners.min(0), corners.max(0))
+        if bounds is None:
+            corners = np.concatenate([d.vertices for group in groups for d in group])
+            bounds = (corners.min(0), corners.max(0))
         rows = []
         for group in groups:
             rows.append(render.hstack(render.render_views(group, ("front", "side", "back"), height, bounds=bounds)))
         return render.hstack(rows, gap=24)
+
+    def canonical_bounds(self):
+        """(lo (3,), hi (3,)) of the posed body and garments in the canonical frame."""
+        to_canonical = np.linalg.inv(self.to_scan)
+        corners = np.concatenate([apply_transform(to_canonical, v) for v in
+                                  [self.body_vertices, *(g.vertices for g in self.garments)]])
+        return corners.min(0), corners.max(0)
 
     @classmethod
     def load(cls, folder: str) -> "Outfit":

@@ -98,6 +98,7 @@ def test_a_taller_body_takes_its_garments_along(outfit, anny_body):
     rise = taller.garment("upper").vertices[:, 1].max() - outfit.garment("upper").vertices[:, 1].max()
     grow = taller.body_vertices[:, 1].max() - outfit.body_vertices[:, 1].max()
     assert grow > 0.02 and rise > 0.5 * grow  # the top rose with the shoulders
+    assert abs(taller.body_vertices[:, 1].min() - outfit.body_vertices[:, 1].min()) < 1e-4  # on the same floor
 
 
 @pytest.mark.parametrize("edits, message", [

@@ -66,6 +66,8 @@ def edit(outfit, edits: Edits, body=None, models: dict | None = None, seed: int 
     shape_changed = not np.allclose(shape[0].numpy(), np.asarray(outfit.shape))
     pose = torch.as_tensor([outfit.pose], dtype=body.dtype)
     translation = torch.as_tensor([outfit.translation], dtype=body.dtype)
+    if shape_changed:
+        translation = _standing_where_it_stood(outfit, body, shape, pose, translation)
     resolution = _extraction_resolution(outfit)
     rng = np.random.default_rng(seed)
     garments = []
@@ -98,6 +100,7 @@ def edit(outfit, edits: Edits, body=None, models: dict | None = None, seed: int 
         step["lowered_share"] = lowered
     info = with_step(outfit, step)
     return dataclasses.replace(outfit, shape=shape[0].tolist() if shape_changed else outfit.shape,
+                               translation=translation[0].tolist() if shape_changed else outfit.translation,
                                body_vertices=body_vertices,
                                body_canonical=body_canonical, garments=garments, info=info)
 
@@ -300,6 +303,17 @@ def _layered(outfit, garments, body, models, shape, pose, translation, body_pose
             garment, vertices=apply_transform(outfit.to_scan, meshes[garment.cls][0] + move),
             canonical_vertices=garment.canonical_vertices + shift))
     return out, lowered
+
+
+def _standing_where_it_stood(outfit, body, shape, pose, translation) -> torch.Tensor:
+    """The translation (1, 3) that keeps the reshaped body's lowest point (its soles, standing) as high as the
+    fitted body's: a taller body stands on the same floor rather than reaching through it."""
+    with torch.no_grad():
+        lowest = body.forward(shape, pose, translation).vertices[0, :, 1].min()
+    fitted_lowest = apply_transform(np.linalg.inv(outfit.to_scan), outfit.body_vertices)[:, 1].min()
+    out = translation.clone()
+    out[0, 1] += float(fitted_lowest) - float(lowest)
+    return out
 
 
 def _extraction_resolution(outfit) -> int:
