@@ -45,8 +45,18 @@ def _sigterm_raises():
         signal.signal(signal.SIGTERM, previous)
 
 
+def _seed(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number")
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"{value} is negative; seeds are 0 or more")
+    return value
+
+
 def _common(parser):
-    parser.add_argument("--seed", type=int, default=0, help="seed of every random step (default 0)")
+    parser.add_argument("--seed", type=_seed, default=0, help="seed of every random step (0 or more; default 0)")
     parser.add_argument("--quiet", action="store_true", help="no progress display")
 
 

@@ -92,6 +92,8 @@ class Outfit:
         outfit was fitted with its own; seed: for `add={"skirt": "random"}`."""
         from .editing.edit import Edits, edit
 
+        if edits is not None and changes:
+            raise TypeError("give the edits either as an Edits or as keywords, not both")
         return edit(self, edits if edits is not None else Edits(**changes), body_model, models, seed)
 
     def record(self) -> dict:

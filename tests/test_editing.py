@@ -107,7 +107,7 @@ def test_a_taller_body_takes_its_garments_along(outfit, anny_body):
     (Edits(z={"coat.cut[0]": 1.0}), "unknown garment 'coat'"),
     (Edits(prototype={"skirt": "midi"}), "this outfit has no skirt"),
     (Edits(prototype={"upper": "poncho"}), "no upper prototype 'poncho'"),
-    (Edits(add={"upper": "tank"}), "has a upper already"),
+    (Edits(add={"upper": "tank"}), "has an upper already"),
     (Edits(pca={"upper": {99: 1.0}}), "component out of range"),
     (Edits(body={"height": 3.5}), "stature"),
     (Edits(body={"wingspan": 0.5}), "unknown body shape value 'wingspan'"),
@@ -150,12 +150,17 @@ def test_cli_refuses_bad_input_with_one_line_and_leaves_the_input(outfit_folder,
     }[case]
     if case == "pose with NaN":
         path = tmp_path / "nan.json"
-        path.write_text('{"format": "smplicit-fit pose", "version": 1, "joints": {"left_elbow": [0, NaN, 0]}}')
+        path.write_text('{"format": "smplicit-fit pose", "version": 1, "units": "radians", '
+                        '"joints": {"left_elbow": [0, NaN, 0]}}')
         argv[3] = str(path)
     capsys.readouterr()
     assert main(argv) == 1
     err = capsys.readouterr().err.strip()
     assert err.startswith(f"smplicit-fit {argv[0]}: error:") and "\n" not in err and "Traceback" not in err
+    expected = {"not an outfit": "outfit.json is missing", "unknown joint": "left_elbo", "pose with NaN": "non-finite",
+                "unknown garment": "unknown garment 'cape'", "z out of range": "index out of range",
+                "out is the input": "--out is the input"}[case]
+    assert expected in err, err
     assert _digest(outfit_folder) == before
     assert not os.path.exists(out) or case == "out is the input"
 
@@ -190,3 +195,39 @@ def test_a_garment_made_again_is_kept_under_the_one_worn_over_it(outfit, anny_bo
     assert ("pants", "upper") in layering.worn_over(meshes, body, edited.body_faces)
     again = np.linalg.norm(layering.keep_under(meshes, body, edited.body_faces, {("pants", "upper")})["pants"], axis=1)
     assert np.mean(again > 0.0005) < 0.01 and again.max() < 0.003, (np.mean(again > 0.0005), again.max())
+
+
+def test_an_edit_of_a_reposed_outfit_keeps_the_cloth_outside_the_body(outfit, anny_body):
+    """A garment made again is posed into the outfit's present pose by skinning; in a seated pose that passes
+    cloth into the bent hips unless it is brought out, as repose does."""
+    seated = outfit.repose("sit", anny_body)
+    edited = seated.edit(prototype={"pants": "shorts"}, body_model=anny_body)
+    assert edited.info["history"][-1]["pushed_out_share"]["pants"] > 0
+    assert inside_share(edited, depth=0.003)["pants"] <= 0.02
+
+
+@pytest.mark.parametrize("edits, message", [
+    (Edits(remove=["upper"], prototype={"upper": "hoodie"}), "choose one"),
+])
+def test_removing_and_changing_one_garment_is_refused(outfit, anny_body, edits, message):
+    with pytest.raises(InputError, match=message):
+        outfit.edit(edits, anny_body)
+
+
+def test_a_code_of_another_length_than_the_models_is_a_clear_error(outfit, anny_body):
+    import dataclasses
+
+    short = dataclasses.replace(outfit, garments=[dataclasses.replace(outfit.garment("upper"), z=[0.1] * 5)])
+    with pytest.raises(InputError, match="pass them with --models"):
+        short.edit(body={"weight": 0.7}, body_model=anny_body)
+
+
+def test_a_pose_file_may_be_a_path(outfit, anny_body, tmp_path):
+    save_pose(tmp_path / "fitted.json", torch.as_tensor([outfit.pose]))
+    assert _largest_gap(outfit.repose(tmp_path / "fitted.json", anny_body), outfit) < 1e-4
+
+
+def test_a_negative_seed_is_refused_before_any_work(outfit_folder, tmp_path, capsys):
+    with pytest.raises(SystemExit) as stop:
+        main(["edit", str(outfit_folder), "--add", "skirt=random", "--seed", "-1", "--out", str(tmp_path / "x")])
+    assert stop.value.code == 2 and "seeds are 0 or more" in capsys.readouterr().err

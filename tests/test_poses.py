@@ -166,6 +166,7 @@ BAD_FILES = {
     "wrong format tag": (dict(record({}), format="smpl pose"), 'is not a pose file: "format" is "smpl pose"'),
     "no format tag": ({"joints": {}}, '"format" is null'),
     "version": (dict(record({}), version=2), "version 2 is not one"),
+    "version true": (dict(record({}), version=True), "version true is not one"),
     "units": (dict(record({}), units="deg"), '"units" must be "radians" or "degrees", got "deg"'),
     "no units": ({"format": POSE_FORMAT, "version": 1, "joints": {}}, '"units" must be'),
     "unknown key": (dict(record({}), joint={}), "unknown key(s) 'joint'"),

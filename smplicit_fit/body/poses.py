@@ -123,7 +123,7 @@ def _pose_from_record(record, body, shape, source, chain):
     if record.get("format") != POSE_FORMAT:
         raise InputError(f"{source} is not a pose file: \"format\" is {json.dumps(record.get('format'))}, "
                          f"expected \"{POSE_FORMAT}\"; see docs/poses.md")
-    if record.get("version") != POSE_VERSION:
+    if type(record.get("version")) is not int or record.get("version") != POSE_VERSION:
         raise InputError(f"{source}: pose-file version {json.dumps(record.get('version'))} is not one this "
                          f"smplicit-fit reads (it reads version {POSE_VERSION})")
     unknown = [key for key in record if key not in FILE_KEYS]

@@ -18,10 +18,12 @@ from ..garment_classes import CLASSES
 from ..garments.generate import GarmentMesh, canonical_displacement, garment_mesh, pose_mesh
 from ..garments.model import model_for
 from ..garments.sampling import random_code
+from ..geometry.distance import MeshDistance
 from ..geometry.transforms import apply_transform
 from ..outfit import GarmentFit
 from . import layering
 from .history import with_step
+from .repose import push_outside
 
 DEFAULT_RESOLUTION = 256  # the extraction grid where the outfit's recipe does not say
 # `height` above this (metres) is a stature to reach; at or below it, the body model's own 0-1 parameter.
@@ -74,7 +76,7 @@ def edit(outfit, edits: Edits, body=None, models: dict | None = None, seed: int 
     for garment in outfit.garments:
         if garment.cls in edits.remove:
             continue
-        model = model_for(garment.cls, body, models)
+        model = _model_of(garment, body, models)
         z = _edited_code(model, np.asarray(garment.z, np.float64), garment.cls, edits)
         if not shape_changed and np.array_equal(z, np.asarray(garment.z, np.float64)):
             garments.append(garment)  # as fitted, layering included (extracting it again would undo that)
@@ -98,6 +100,8 @@ def edit(outfit, edits: Edits, body=None, models: dict | None = None, seed: int 
     if made:  # a garment made again comes out whole: kept under those worn over it, as the fit left them
         garments, lowered = _layered(outfit, garments, body, models, shape, pose, translation, body_posed)
         step["lowered_share"] = lowered
+        garments, pushed = _outside_the_body(outfit, garments, made, body, shape, body_posed)
+        step["pushed_out_share"] = pushed
     info = with_step(outfit, step)
     return dataclasses.replace(outfit, shape=shape[0].tolist() if shape_changed else outfit.shape,
                                translation=translation[0].tolist() if shape_changed else outfit.translation,
@@ -169,11 +173,29 @@ def _check_names(outfit, edits: Edits) -> None:
         if cls not in have:
             raise InputError(f"this outfit has no {cls} (it has {', '.join(have) or 'no garments'}); "
                              f"--add {cls}=PROTOTYPE adds one")
+    changed = {*named, *edits.pca, *edits.prototype, *edits.interpolate}
+    for cls in sorted(changed & set(edits.remove)):
+        raise InputError(f"--remove {cls} and a change to the {cls}: choose one (--remove {cls} --add {cls}=NAME "
+                         "replaces it)")
     for cls in edits.add:
         if cls not in CLASSES:
             raise InputError(f"unknown garment {cls!r}; the classes are {', '.join(CLASSES)}")
         if cls in have and cls not in edits.remove:
-            raise InputError(f"this outfit has a {cls} already; change it with --prototype {cls}=NAME")
+            raise InputError(f"this outfit has {_article(cls)} {cls} already; change it with --prototype {cls}=NAME")
+
+
+def _model_of(garment, body, models):
+    """The garment's model, checked to take its code: an outfit fitted with other models needs them again."""
+    model = model_for(garment.cls, body, models)
+    if len(garment.z) != model.z_dim:
+        raise InputError(f"the outfit's {garment.cls} code has {len(garment.z)} values and this {garment.cls} "
+                         f"model takes {model.z_dim}: was it fitted with other garment models? pass them with "
+                         "--models")
+    return model
+
+
+def _article(word: str) -> str:
+    return "an" if word[0] in "aeiou" else "a"
 
 
 def _prototype(model, name: str, option: str) -> np.ndarray:
@@ -269,7 +291,7 @@ def extract_again(outfit, garment, body=None, models: dict | None = None):
     an edit does to a garment it changes. (A garment the fit's layering lowered under another comes out
     without that move.)"""
     body = load_body_model(outfit.body_model) if body is None else body
-    model = model_for(garment.cls, body, models)
+    model = _model_of(garment, body, models)
     return _extracted(model, body, torch.as_tensor([outfit.shape], dtype=body.dtype),
                       torch.as_tensor([outfit.pose], dtype=body.dtype),
                       torch.as_tensor([outfit.translation], dtype=body.dtype), np.asarray(garment.z, np.float64),
@@ -303,6 +325,25 @@ def _layered(outfit, garments, body, models, shape, pose, translation, body_pose
             garment, vertices=apply_transform(outfit.to_scan, meshes[garment.cls][0] + move),
             canonical_vertices=garment.canonical_vertices + shift))
     return out, lowered
+
+
+def _outside_the_body(outfit, garments, made, body, shape, body_posed):
+    """The garments made again with the vertices their posing put inside the body brought out onto it (as
+    `repose` does: an outfit re-posed to sit has its hips bent, and skinning a garment made again into that
+    pose passes cloth into the body), those inside the body in the garment's canonical pose, as its model
+    made it, left be; and {class: share of its vertices moved}."""
+    to_canonical = np.linalg.inv(outfit.to_scan)
+    fresh = [g for g in garments if g.cls in made]
+    already = {}
+    with torch.no_grad():
+        for garment in fresh:
+            canonical_body = body.canonical(shape, garment.canonical_pose)[0].double().numpy()
+            already[garment.cls] = MeshDistance(canonical_body, outfit.body_faces).inside(garment.canonical_vertices)
+    posed = {g.cls: apply_transform(to_canonical, g.vertices) for g in fresh}
+    moves = push_outside(posed, body_posed, outfit.body_faces, already)
+    out = [dataclasses.replace(g, vertices=apply_transform(outfit.to_scan, posed[g.cls] + moves[g.cls]))
+           if g.cls in moves and np.any(moves[g.cls]) else g for g in garments]
+    return out, {cls: round(float(np.mean(np.any(m != 0, axis=1))), 4) for cls, m in moves.items()}
 
 
 def _standing_where_it_stood(outfit, body, shape, pose, translation) -> torch.Tensor:

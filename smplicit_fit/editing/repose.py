@@ -2,6 +2,7 @@
 (`avatar.rigging`), bound in the fitted pose, so that posing to the fitted pose gives the outfit back and a
 viewer animating avatar.glb shows the same meshes as a re-posed outfit folder."""
 import dataclasses
+import os
 
 import numpy as np
 import torch
@@ -24,8 +25,8 @@ def repose(outfit, pose, body=None, push: bool = True):
     the body brought out (`push_outside`); False gives the skinning alone (the benchmark measures both)."""
     body = load_body_model(outfit.body_model) if body is None else body
     shape = torch.as_tensor([outfit.shape], dtype=body.dtype)
-    if isinstance(pose, str):
-        spec, new_pose = pose, load_pose(pose, body, shape)
+    if isinstance(pose, (str, os.PathLike)):
+        spec, new_pose = os.fspath(pose), load_pose(os.fspath(pose), body, shape)
     else:
         spec, new_pose = "tensor", torch.as_tensor(pose, dtype=body.dtype).reshape(1, -1, 3)
     if not torch.isfinite(new_pose).all():
@@ -38,6 +39,10 @@ def repose(outfit, pose, body=None, push: bool = True):
     posed = {}
     for name, (vertices, weights) in skins.items():
         posed[name] = rigging.skin(rig, weights, rigging.bind(rig, weights, vertices), 1)
+    if body.name != "anny":  # the model's own pose-dependent offsets (SMPL's correctives), which a skin lacks
+        with torch.no_grad():
+            posed["body"] = body.forward(shape, new_pose, torch.as_tensor([outfit.translation], dtype=body.dtype)
+                                         ).vertices[0].double().numpy()
     fitted_inside = MeshDistance(skins["body"][0], outfit.body_faces)
     already = {g.cls: fitted_inside.inside(skins[g.cls][0]) for g in outfit.garments}
     pushed = push_outside({g.cls: posed[g.cls] for g in outfit.garments}, posed["body"], outfit.body_faces,
