@@ -65,7 +65,7 @@ def choose_code(model, args, body, shape) -> np.ndarray:
             raise InputError(f"--pca takes a component number, got {key!r}")
         if not 0 <= k < model.z_dim:
             raise InputError(f"--pca component {k} out of range 0..{model.z_dim - 1}")
-        z = z + value * np.sqrt(latent.variances[k]) * latent.components[k]
+        z = latent.moved_along(z, k, value)
     return z
 
 

@@ -41,22 +41,21 @@ class Avatar:
     clip: list  # indices into pose_names: the animation's keys in order (it returns to the first)
 
 
-def strongest(weights: np.ndarray, count: int = INFLUENCES) -> np.ndarray:
-    """Skin weights (V, N) with only the `count` largest of each row kept, renormalised to sum to 1."""
-    joints = np.argsort(-weights, axis=1, kind="stable")[:, :count]
-    kept = np.take_along_axis(weights, joints, axis=1)
-    out = np.zeros_like(weights)
-    np.put_along_axis(out, joints, kept / kept.sum(1, keepdims=True), axis=1)
-    return out
-
-
 def influences(weights: np.ndarray, count: int = INFLUENCES):
-    """(joints (V, count) bone indices, their weights (V, count)) of weights (V, N) with at most `count` non-zero
-    per row, as glTF stores them: unused slots point at bone 0 with weight 0."""
+    """(joints (V, count) bone indices, their weights (V, count)): each row's `count` largest weights (V, N),
+    as glTF stores them; unused slots point at bone 0 with weight 0."""
     joints = np.argsort(-weights, axis=1, kind="stable")[:, :count]
     kept = np.take_along_axis(weights, joints, axis=1)
     joints[kept == 0.0] = 0
     return joints, kept
+
+
+def strongest(weights: np.ndarray, count: int = INFLUENCES) -> np.ndarray:
+    """Skin weights (V, N) with only the `count` largest of each row kept, renormalised to sum to 1."""
+    joints, kept = influences(weights, count)
+    out = np.zeros_like(weights)
+    np.put_along_axis(out, joints, kept / kept.sum(1, keepdims=True), axis=1)
+    return out
 
 
 def vertex_maps(rig, weights: np.ndarray, pose: int) -> np.ndarray:

@@ -129,9 +129,10 @@ def surface_weights(canonical_vertices: np.ndarray, vertex_weights: np.ndarray, 
         weights[:, used] = table[nearest]
         return weights
     # Edges compared once per pair of body vertices they take their weights from (most share one).
-    pairs, inverse = np.unique(nearest[_edges(faces)], axis=0, return_inverse=True)
+    edges = _edges(faces)
+    pairs, inverse = np.unique(nearest[edges], axis=0, return_inverse=True)
     jump = np.abs(table[pairs[:, 0]] - table[pairs[:, 1]]).sum(1) > SEAM_WEIGHT_JUMP
-    weights[:, used] = blend_near_seams(table[nearest], vertices, faces, _edges(faces)[jump[inverse.ravel()]])
+    weights[:, used] = blend_near_seams(table[nearest], vertices, faces, edges[jump[inverse.ravel()]])
     return weights
 
 

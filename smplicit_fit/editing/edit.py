@@ -215,7 +215,7 @@ def _edited_code(model, z: np.ndarray, cls: str, edits: Edits) -> np.ndarray:
     for component, amount in edits.pca.get(cls, {}).items():
         if not 0 <= component < model.z_dim:
             raise InputError(f"--pca {cls}:{component}: component out of range 0..{model.z_dim - 1}")
-        z = z + amount * np.sqrt(model.latent.variances[component]) * model.latent.components[component]
+        z = model.latent.moved_along(z, component, amount)
     for key, value in edits.z.items():
         match = Z_KEY.match(key)
         if match.group("cls") != cls:
@@ -303,12 +303,12 @@ def _layered(outfit, garments, body, models, shape, pose, translation, body_pose
     alike, and {class: share of its vertices lowered}."""
     to_canonical = np.linalg.inv(outfit.to_scan)
 
-    def posed(items, body_vertices):
-        return {g.cls: (apply_transform(to_canonical, g.vertices), g.faces) for g in items}, body_vertices
+    def canonical_frame(items):
+        return {g.cls: (apply_transform(to_canonical, g.vertices), g.faces) for g in items}
 
-    before = layering.worn_over(*posed(outfit.garments, apply_transform(to_canonical, outfit.body_vertices)),
+    before = layering.worn_over(canonical_frame(outfit.garments), apply_transform(to_canonical, outfit.body_vertices),
                                 outfit.body_faces)
-    meshes, _ = posed(garments, body_posed)
+    meshes = canonical_frame(garments)
     moves = layering.keep_under(meshes, body_posed, outfit.body_faces, before)
     out, lowered = [], {}
     for garment in garments:

@@ -1,6 +1,6 @@
-"""A fitted outfit in another pose: the body and every garment moved by the rig that avatar.glb carries
-(`avatar.rigging`), bound in the fitted pose, so that posing to the fitted pose gives the outfit back and a
-viewer animating avatar.glb shows the same meshes as a re-posed outfit folder."""
+"""A fitted outfit in another pose: the body posed by its model, every garment moved by the rig that avatar.glb
+carries (`avatar.rigging`), bound in the fitted pose, so that posing to the fitted pose gives the outfit back
+and a viewer animating avatar.glb shows the same meshes as a re-posed outfit folder."""
 import dataclasses
 import os
 
@@ -34,15 +34,15 @@ def repose(outfit, pose, body=None, push: bool = True):
     if new_pose.shape[1] != len(outfit.pose):
         raise InputError(f"the pose has {new_pose.shape[1]} joints; this body has {len(outfit.pose)}")
     fitted = torch.as_tensor([outfit.pose], dtype=body.dtype)
-    rig = body.rig(shape, torch.cat([fitted, new_pose]), torch.as_tensor([outfit.translation], dtype=body.dtype))
+    translation = torch.as_tensor([outfit.translation], dtype=body.dtype)
+    rig = body.rig(shape, torch.cat([fitted, new_pose]), translation)
     skins = rigging.outfit_skins(outfit, body, rig)
-    posed = {}
-    for name, (vertices, weights) in skins.items():
-        posed[name] = rigging.skin(rig, weights, rigging.bind(rig, weights, vertices), 1)
-    if body.name != "anny":  # the model's own pose-dependent offsets (SMPL's correctives), which a skin lacks
-        with torch.no_grad():
-            posed["body"] = body.forward(shape, new_pose, torch.as_tensor([outfit.translation], dtype=body.dtype)
-                                         ).vertices[0].double().numpy()
+    posed = {name: rigging.skin(rig, weights, rigging.bind(rig, weights, vertices), 1)
+             for name, (vertices, weights) in skins.items() if name != "body"}
+    # The body by the model itself: its own skinning, and the pose-dependent offsets (SMPL's correctives) a
+    # skin lacks; the garments' skins are the body's weights, so they move with it.
+    with torch.no_grad():
+        posed["body"] = body.forward(shape, new_pose, translation).vertices[0].double().numpy()
     fitted_inside = MeshDistance(skins["body"][0], outfit.body_faces)
     already = {g.cls: fitted_inside.inside(skins[g.cls][0]) for g in outfit.garments}
     pushed = push_outside({g.cls: posed[g.cls] for g in outfit.garments}, posed["body"], outfit.body_faces,

@@ -71,6 +71,10 @@ class LatentSpace:
         """Inverse covariance, for Mahalanobis priors on codes."""
         return np.linalg.inv(self.covariance)
 
+    def moved_along(self, z: np.ndarray, component: int, sds: float) -> np.ndarray:
+        """Code z (Z,) moved along PCA direction `component` by `sds` of its standard deviations."""
+        return z + sds * np.sqrt(self.variances[component]) * self.components[component]
+
     def standardised(self, codes: np.ndarray) -> np.ndarray:
         """Codes (N, Z) in the PCA basis, each coordinate in standard deviations of its component (N, Z)."""
         return (np.asarray(codes) - self.mean) @ self.components.T / np.sqrt(np.maximum(self.variances, 1e-12))
