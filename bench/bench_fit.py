@@ -7,6 +7,8 @@
    vertical by a random angle, half of them also upside down; success = body error <= 40 mm (target >= 95%).
 3. Automatic segmentation of unlabelled scans: share of vertices labelled as in the ground truth (>= 85%).
 
+Each fit's row also keeps its CPU seconds (forked tasks included) and every stage's seconds; with
+SMPLICIT_FIT_PROCESSES=1 the fits run as a batch worker runs them, never forking.
 Run: python bench/bench_fit.py [--scans 6] [--robust 20] [--segment 8] [--seed 0] [--data SCANS]
 A part given a count of 0 is not run; its rows are kept from the previous bench/results/fit.json.
 """
@@ -14,6 +16,7 @@ import argparse
 import dataclasses
 import json
 import os
+import resource
 import sys
 import tempfile
 import time
@@ -52,6 +55,13 @@ def turned(scan, yaw: float, upside_down: bool):
     return dataclasses.replace(scan, points=points, normals=normals, to_source=to_source), matrix
 
 
+def cpu_seconds() -> float:
+    """CPU time (s) of this process's threads and of its finished children (a fit's forked tasks): on a
+    machine shared with other work, the work a fit did, where its wall time also counts the waits."""
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return time.process_time() + children.ru_utime + children.ru_stime
+
+
 def _median_or_none(values):
     values = [v for v in values if v is not None]
     return float(np.median(values)) if values else None
@@ -82,12 +92,14 @@ def main():
         row = {"name": os.path.basename(folder), "vertices": len(scan.points),
                "garments": [g["class"] for g in outfit_truth["garments"]]}
         for recipe in ("scan", "scan-fast"):
-            started = time.perf_counter()
+            started, cpu_started = time.perf_counter(), cpu_seconds()
             with StolenShare() as stolen:
                 outfit = fit_scan(scan=scan, recipe=recipe, seed=args.seed)
             seconds = time.perf_counter() - started
             row[recipe] = {
                 "seconds": seconds,
+                "cpu_seconds": cpu_seconds() - cpu_started,
+                "stage_seconds": {s["name"]: s["seconds"] for s in outfit.info["stages"]},
                 "cpu_stolen_share": stolen.share,
                 "body_error_mm": body_error_mm(outfit, arrays["body_vertices"]),
                 "scan_to_garment_mm": {g.cls: g.metrics["scan_to_garment_mm"] for g in outfit.garments},
@@ -148,6 +160,7 @@ def main():
                 per_class.setdefault(cls, []).append(d)
         summary[recipe] = {
             "seconds_median": float(np.median([r["seconds"] for r in rows])),
+            "cpu_seconds_median": _median_or_none([r.get("cpu_seconds") for r in rows]),
             "cpu_stolen_share_median": _median_or_none([r.get("cpu_stolen_share") for r in rows]),
             "body_error_mm_median": float(np.median([r["body_error_mm"] for r in rows])),
             "scan_to_garment_mm_median": {c: float(np.median(v)) for c, v in per_class.items()},

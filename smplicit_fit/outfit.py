@@ -126,37 +126,46 @@ class Outfit:
             trimesh.Trimesh(g.canonical_vertices, g.canonical_faces, process=False).export(
                 os.path.join(folder, "canonical", f"{g.cls}.ply")
             )
-        write_avatar_files(self, folder, title=self.title())
+        # The turntable and the preview draw the same meshes: their ray casting and normals are built once.
+        fit = render.Scene(self.fit_drawables())
+        write_avatar_files(self, folder, title=self.title(), fit=fit)
         if self.labels is not None:
             np.save(os.path.join(folder, "labels.npy"), np.asarray(self.labels, np.uint8))
         with open(os.path.join(folder, "outfit.json"), "w") as handle:
             json.dump(self.record(), handle, indent=2)
-        render.save_png(os.path.join(folder, "preview.png"), self.preview(preview_scan) if preview is None else preview)
+        render.save_png(os.path.join(folder, "preview.png"),
+                        self.preview(preview_scan, fit=fit) if preview is None else preview)
 
     def title(self) -> str:
         """A name for the outfit's pages: its source's file or folder name."""
         source = str(self.info.get("source", "")).rstrip("/\\")
         return os.path.basename(source) or "outfit"
 
-    def preview(self, scan=None, height=420, bounds=None) -> np.ndarray:
+    def fit_drawables(self) -> list:
+        """The body and garments as `render.Drawable`s in the canonical frame, each in its own colours or its
+        class's."""
+        # Views are taken in the canonical frame, so the scan's frame is undone for rendering.
+        to_canonical = np.linalg.inv(self.to_scan)
+        fit = [render.Drawable(apply_transform(to_canonical, self.body_vertices), self.body_faces,
+                               color=render.PALETTE["skin"], vertex_colors=self.body_colours)]
+        fit += [render.Drawable(apply_transform(to_canonical, g.vertices), g.faces, color=render.PALETTE[g.cls],
+                                vertex_colors=g.colours) for g in self.garments]
+        return fit
+
+    def preview(self, scan=None, height=420, bounds=None, fit=None) -> np.ndarray:
         """Front, side and back of the scan (labels as colours) beside the same views of the fit. bounds: the
-        (lo, hi) canonical-frame box to frame (default: what is drawn), e.g. two outfits' for the same scale."""
-        fit = [render.Drawable(self.body_vertices, self.body_faces, color=render.PALETTE["skin"],
-                               vertex_colors=self.body_colours)]
-        fit += [render.Drawable(g.vertices, g.faces, color=render.PALETTE[g.cls], vertex_colors=g.colours)
-                for g in self.garments]
-        drawables = [fit]
+        (lo, hi) canonical-frame box to frame (default: what is drawn), e.g. two outfits' for the same scale.
+        fit: `fit_drawables()` as a `render.Scene`, where the caller has one to draw again."""
+        groups = [render.Scene(self.fit_drawables()) if fit is None else fit]
         if scan is not None:
             vertices, faces, labels = scan
             colours = render.label_colors(labels) if labels is not None else None
-            drawables.insert(0, [render.Drawable(vertices, faces, color=render.PALETTE["scan"], vertex_colors=colours,
-                                                 point_radius_px=1.2)])
-        # Views are taken in the canonical frame, so the scan's frame is undone for rendering.
-        to_canonical = np.linalg.inv(self.to_scan)
-        groups = [[_in_frame(d, to_canonical) for d in group] for group in drawables]
+            drawable = render.Drawable(vertices, faces, color=render.PALETTE["scan"], vertex_colors=colours,
+                                       point_radius_px=1.2)
+            groups.insert(0, render.Scene([_in_frame(drawable, np.linalg.inv(self.to_scan))]))
         if bounds is None:
-            corners = np.concatenate([d.vertices for group in groups for d in group])
-            bounds = (corners.min(0), corners.max(0))
+            boxes = [group.bounds() for group in groups]
+            bounds = np.min([lo for lo, _ in boxes], axis=0), np.max([hi for _, hi in boxes], axis=0)
         rows = []
         for group in groups:
             rows.append(render.hstack(render.render_views(group, ("front", "side", "back"), height, bounds=bounds)))

@@ -68,6 +68,27 @@ def test_strongest_keeps_four_influences_summing_to_one():
     assert np.all(np.take_along_axis(kept, top, 1) > 0)
 
 
+def test_strongest_keeps_bone_zero_in_a_row_of_fewer_weights_than_slots():
+    """SMPL's pelvis is bone 0, where a row's empty slots point too: its weight must survive them."""
+    weights = np.array([[0.6, 0.0, 0.4, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0, 0.0, 0.0]])
+    assert np.allclose(rigging.strongest(weights), weights)
+
+
+def test_influences_are_the_largest_weights_in_order_ties_to_the_lower_bone():
+    """The sparse sort gives what a stable sort of every weight gives, ties and rows of few weights included."""
+    rng = np.random.default_rng(1)
+    for weights in (rng.integers(0, 4, (200, 12)) * (rng.random((200, 12)) < 0.4) / 3.0,  # ties, empty rows
+                    rng.dirichlet(np.ones(9), 50) * (rng.random((50, 9)) < 0.6), np.zeros((3, 2)),
+                    -rng.random((4, 6))):  # the general path
+        for count in (1, rigging.INFLUENCES, 11):
+            joints, kept = rigging.influences(weights, count)
+            order = np.argsort(-weights, axis=1, kind="stable")[:, :count]
+            expected = np.take_along_axis(weights, order, axis=1)
+            assert joints.shape == kept.shape == expected.shape and joints.dtype == np.intp
+            assert np.array_equal(kept, expected)
+            assert np.array_equal(joints, np.where(expected == 0.0, 0, order))
+
+
 def test_garment_weights_blend_where_the_nearest_bones_change(anny_body):
     """A strip of cloth across from the left thigh to the right one: nearest-vertex weights jump in the middle;
     blended, no edge changes more than half its weight, while the ends keep their own leg's weights."""

@@ -114,6 +114,23 @@ def test_fixed_code_chain_gives_the_decoders_distances(folded):
     assert (other(points[0]) - expected).abs().max() > 1e-4
 
 
+def test_fixed_code_chain_in_float32_without_gradients_runs_on_onednn_and_agrees():
+    """The float32 evaluation without gradients (a CPU without bfloat16) takes oneDNN's products, the one
+    with gradients torch's own: the same distances to float32 rounding."""
+    torch.manual_seed(2)
+    decoder = GarmentDecoder(20, 6, 12).fold_for_evaluation()
+    bias = decoder.body_bias(torch.randn(1, 20, 3) * 0.3).detach()
+    chain = decoder.fixed_code_layers(bias, torch.randn(1, 6), torch.randn(1, 12))
+    points = torch.randn(700, 3) * 0.2
+    with torch.no_grad():
+        fast = chain(points)
+    assert chain._by_onednn(points) == torch.backends.mkldnn.is_available()
+    dense = chain(points.clone().requires_grad_(True)).detach()
+    assert torch.allclose(fast, dense, rtol=0, atol=1e-6)
+    with torch.no_grad(), torch.autocast("cpu", dtype=torch.bfloat16):
+        assert not chain._by_onednn(points)  # bfloat16 stays on torch's products
+
+
 def test_loaded_models_are_folded_and_round_trip_through_save(tmp_path):
     model = load_garment_model("pants")
     assert "point_in.weight" in model.decoder.state_dict()

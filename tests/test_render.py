@@ -1,5 +1,8 @@
+import dataclasses
+
 import numpy as np
 import trimesh
+from scipy.spatial.transform import Rotation
 
 from smplicit_fit import render
 
@@ -33,3 +36,28 @@ def test_a_rendered_sphere_is_shaded_in_its_colour_on_the_background():
     assert tuple(image[0, 0]) == (255, 255, 255)
     centre = image[50, image.shape[1] // 2].astype(int)
     assert centre[0] > 2 * centre[1] and centre[1] == centre[2] and centre[0] > 60  # red, lit
+
+
+def test_a_scene_draws_as_its_drawables_do():
+    drawables = _scene()
+    scene = render.Scene(drawables)
+    assert np.array_equal(render.render(scene, "side", 90), render.render(drawables, "side", 90))
+    assert np.array_equal(render.render_views(scene, ("front",), 90)[0], render.render(drawables, "front", 90))
+
+
+def test_turning_the_camera_draws_the_turned_drawables():
+    """render_turns turns the camera and light the other way round the drawables: the pictures are those of the
+    drawables turned, but for a pixel here and there where a ray grazes an edge."""
+    drawables, pivot = _scene(), np.array([0.1, 0.0, -0.05])
+    bounds = (np.array([-1.0, -0.7, -1.0]), np.array([1.0, 0.7, 1.0]))
+    angles = (0.0, 0.7, np.pi / 2, 2.5)
+    rotations = [Rotation.from_euler("y", a).as_matrix() for a in angles[:3]] + [
+        Rotation.from_euler("xyz", (0.3, angles[3], -0.2)).as_matrix()]
+    turned = render.render_turns(drawables, rotations, pivot, "front", 120, bounds=bounds)
+    for rotation, image in zip(rotations, turned):
+        moved = [dataclasses.replace(d, vertices=(d.vertices - pivot) @ rotation.T + pivot) for d in drawables]
+        expected = render.render(moved, "front", 120, bounds=bounds)
+        assert image.shape == expected.shape
+        assert (image != expected).any(-1).mean() < 0.002
+    assert np.array_equal(turned[0], render.render(drawables, "front", 120, bounds=bounds))
+    assert not np.array_equal(turned[1], turned[0])

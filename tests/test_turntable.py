@@ -61,3 +61,9 @@ def test_bad_arguments_are_refused(body_drawables):
         turntable_frames(body_drawables, 0)
     with pytest.raises(ValueError, match="drawable"):
         turntable_frames([render.Drawable(np.zeros((0, 3)), None)])
+
+
+def test_a_scene_turns_as_its_drawables_do(body_drawables, frames):
+    """Given its render.Scene (Outfit.save draws the preview from the same one), the frames do not change."""
+    again = turntable_frames(render.Scene(body_drawables), VIEWS, HEIGHT)
+    assert all(np.array_equal(a, b) for a, b in zip(again, frames)) and len(again) == VIEWS

@@ -26,14 +26,15 @@ def outfit_avatar(outfit, body=None) -> rigging.Avatar:
     return rigging.build_avatar(outfit, body, poses, render.PALETTE, clip=CLIP)
 
 
-def write_avatar_files(outfit, folder: str, title: str, body=None) -> None:
-    """avatar.glb, viewer.html and turntable.gif of an outfit into `folder`."""
+def write_avatar_files(outfit, folder: str, title: str, body=None, fit=None) -> None:
+    """avatar.glb, viewer.html and turntable.gif of an outfit into `folder`. fit: `outfit.fit_drawables()` as a
+    `render.Scene`, where the caller has one to draw again (`Outfit.save` draws the preview from it too)."""
     avatar = outfit_avatar(outfit, body)
     data = gltf.avatar_glb(avatar)
     with open(os.path.join(folder, "avatar.glb"), "wb") as handle:
         handle.write(data)
     viewer.write_viewer(os.path.join(folder, "viewer.html"), data, title)
-    drawables = [render.Drawable(rigging.skin(avatar.rig, m.weights, m.vertices, 0), m.faces, color=m.colour,
-                                 vertex_colors=m.vertex_colours) for m in avatar.meshes]
-    turntable.save_turntable(os.path.join(folder, "turntable.gif"), drawables, views=TURNTABLE_VIEWS,
-                             height=TURNTABLE_HEIGHT)
+    # The avatar in its fitted pose is the fitted meshes (`rigging.bind`, to float precision): drawn from those,
+    # without skinning every vertex again.
+    turntable.save_turntable(os.path.join(folder, "turntable.gif"), outfit.fit_drawables() if fit is None else fit,
+                             views=TURNTABLE_VIEWS, height=TURNTABLE_HEIGHT)

@@ -43,9 +43,25 @@ class Avatar:
 
 def influences(weights: np.ndarray, count: int = INFLUENCES):
     """(joints (V, count) bone indices, their weights (V, count)): each row's `count` largest weights (V, N),
-    as glTF stores them; unused slots point at bone 0 with weight 0."""
-    joints = np.argsort(-weights, axis=1, kind="stable")[:, :count]
-    kept = np.take_along_axis(weights, joints, axis=1)
+    as glTF stores them; unused slots point at bone 0 with weight 0. Equal weights keep the lower bone first."""
+    weights = np.asarray(weights)
+    if np.signbit(weights).any() or np.isnan(weights).any():  # negatives, -0.0 or NaN: sort every weight
+        joints = np.argsort(-weights, axis=1, kind="stable")[:, :count]
+        kept = np.take_along_axis(weights, joints, axis=1)
+    else:
+        # A vertex has a few non-zero weights of the N (Anny: 4 to 8 of 104): sort only those, packed into
+        # the first columns of a narrow table in bone order, which gives what sorting all N would.
+        rows, bones = np.nonzero(weights)
+        per_row = np.bincount(rows, minlength=len(weights))
+        slot = np.arange(len(rows)) - np.repeat(np.cumsum(per_row) - per_row, per_row)
+        width = max(min(count, weights.shape[1]), int(per_row.max(initial=0)))
+        packed = np.zeros((len(weights), width), weights.dtype)
+        packed_bones = np.zeros((len(weights), width), np.intp)
+        packed[rows, slot] = weights[rows, bones]
+        packed_bones[rows, slot] = bones
+        order = np.argsort(-packed, axis=1, kind="stable")[:, :count]
+        joints = np.take_along_axis(packed_bones, order, axis=1)
+        kept = np.take_along_axis(packed, order, axis=1)
     joints[kept == 0.0] = 0
     return joints, kept
 
@@ -53,8 +69,11 @@ def influences(weights: np.ndarray, count: int = INFLUENCES):
 def strongest(weights: np.ndarray, count: int = INFLUENCES) -> np.ndarray:
     """Skin weights (V, N) with only the `count` largest of each row kept, renormalised to sum to 1."""
     joints, kept = influences(weights, count)
-    out = np.zeros_like(weights)
-    np.put_along_axis(out, joints, kept / kept.sum(1, keepdims=True), axis=1)
+    out = np.zeros(weights.shape, weights.dtype)  # calloc: no pass of its own over (V, N)
+    # Added, not put: a row with fewer than `count` weights has its empty slots on bone 0 too, and putting
+    # their zeros there would take bone 0's own weight away (SMPL's pelvis).
+    rows = np.repeat(np.arange(len(out)), joints.shape[1])
+    np.add.at(out, (rows, joints.ravel()), (kept / kept.sum(1, keepdims=True)).ravel())
     return out
 
 

@@ -1,12 +1,11 @@
 """A turntable of the dressed avatar: frames of it turning once about the vertical axis, and an animated GIF.
 
-The avatar turns (its vertices are rotated about +Y, canonical frame: metres, y up, facing +z) in front of a
-fixed camera and light, so it is lit as on a turntable in a studio. Every frame is framed by the same
-bounds: the upright cylinder about the turning axis that holds the avatar at every angle, so it neither
-jumps nor changes scale as it turns.
+The avatar turns (about +Y, canonical frame: metres, y up, facing +z) in front of a fixed camera and light, so
+it is lit as on a turntable in a studio. `render.render_turns` draws it so by turning the camera and light the
+other way round the unturned meshes, whose ray casting is then built once for all frames. Every frame is framed
+by the same bounds: the upright cylinder about the turning axis that holds the avatar at every angle, so it
+neither jumps nor changes scale as it turns.
 """
-import dataclasses
-
 import numpy as np
 from PIL import Image
 
@@ -34,7 +33,8 @@ def _yaw(angle: float) -> np.ndarray:
 
 
 def turntable_frames(drawables, views: int = 12, height: int = 360) -> list[np.ndarray]:
-    """RGB frames (height, W, 3) uint8 of the drawables (`render.Drawable`, canonical frame) turning once.
+    """RGB frames (height, W, 3) uint8 of the drawables (`render.Drawable`s, or their `render.Scene`; canonical
+    frame) turning once.
 
     Frame k shows the avatar turned by 2 pi k / views radians about the vertical axis through the middle of
     its footprint, seen from the front (looking along -z); frame 0 is `render.render(..., "front")` up to
@@ -43,17 +43,12 @@ def turntable_frames(drawables, views: int = 12, height: int = 360) -> list[np.n
         raise ValueError(f"views must be a whole number >= 1, got {views!r}")
     if int(height) != height or height < 16:
         raise ValueError(f"height must be a whole number of pixels >= 16, got {height!r}")
-    drawables = [d for d in drawables if len(d.vertices)]
-    if not drawables:
+    scene = render.Scene.of(drawables)
+    if not scene.drawables:
         raise ValueError("turntable_frames needs at least one drawable with vertices")
-    pivot, lo, hi = _turning_bounds(drawables)
-    frames = []
-    for k in range(int(views)):
-        rotation = _yaw(2.0 * np.pi * k / views)
-        turned = [dataclasses.replace(d, vertices=(np.asarray(d.vertices, float) - pivot) @ rotation.T + pivot)
-                  for d in drawables]
-        frames.append(render.render(turned, "front", int(height), bounds=(lo, hi)))
-    return frames
+    pivot, lo, hi = _turning_bounds(scene.drawables)
+    rotations = [_yaw(2.0 * np.pi * k / views) for k in range(int(views))]
+    return render.render_turns(scene, rotations, pivot, "front", int(height), bounds=(lo, hi))
 
 
 def save_turntable(path, drawables, views: int = 12, height: int = 360) -> str:

@@ -6,6 +6,7 @@ thing as for SMPL: arms horizontal, legs as in the rest pose.
 """
 import logging
 import sys
+import warnings
 
 import numpy as np
 import roma
@@ -122,6 +123,7 @@ class AnnyBody(BodyModel):
     def __init__(self, dtype: torch.dtype = torch.float32):
         super().__init__()
         self._shape_cache = None  # (shape, thread count, its _shape_terms) of the last constant shape
+        self._sparse = None  # the skin weights as a sparse matrix (`_sparse_weights`)
         self.model = _load_anny(dtype)
         self.prior.to(dtype)
         labels = list(self.model.bone_labels)
@@ -247,6 +249,25 @@ class AnnyBody(BodyModel):
         delta[..., 3, 3] = 1.0
         return delta
 
+    def _blend(self, bone_maps):
+        """Per-vertex maps (B, V, 3, 4): each vertex's skin-weighted sum of the bone maps (B, bones, 3, 4).
+
+        A vertex follows at most 9 of the 104 bones (2.5 on average), so the weights are multiplied as a
+        sparse matrix: a tenth of the dense product's work, forward and backward (a body step's largest
+        products). Row by row, so the sums do not depend on the thread count."""
+        batch, bones = bone_maps.shape[:2]
+        flat = bone_maps.reshape(batch, bones, 12).transpose(0, 1).reshape(bones, batch * 12)
+        blended = self._sparse_weights() @ flat  # (V, B * 12)
+        return blended.reshape(-1, batch, 3, 4).transpose(0, 1)
+
+    def _sparse_weights(self) -> torch.Tensor:
+        """The skin weights (V, bones) as a CSR matrix, made again if the module's dtype changed."""
+        if self._sparse is None or self._sparse.dtype != self.weights.dtype:
+            with warnings.catch_warnings():  # "sparse CSR support is in beta": products with dense matrices
+                warnings.simplefilter("ignore", UserWarning)
+                self._sparse = self.weights.to_sparse_csr()
+        return self._sparse
+
     # --- interface ----------------------------------------------------------------------------------------
     def forward(self, shape, pose, transl=None) -> BodyOutput:
         batch = max(shape.shape[0], pose.shape[0])
@@ -259,8 +280,10 @@ class AnnyBody(BodyModel):
         c = self.to_canonical
         # Into the canonical frame: rest and posed points both rotate by C, so each map becomes C M C^T; done
         # per bone before blending: the same sum, and the products on 104 bones instead of 13,348 vertices.
-        linear = torch.einsum("vb,nbij->nvij", self.weights, c @ bone_transforms[..., :3, :3] @ c.T)
-        translation = torch.einsum("vb,nbi->nvi", self.weights, bone_transforms[..., :3, 3] @ c.T)
+        bone_linear = c @ bone_transforms[..., :3, :3] @ c.T
+        bone_shift = bone_transforms[..., :3, 3] @ c.T
+        blended = self._blend(torch.cat([bone_linear, bone_shift[..., None]], -1))
+        linear, translation = blended[..., :3], blended[..., 3]
         if transl is not None:
             translation = translation + transl.to(self.dtype).expand(batch, 3)[:, None, :]
         transforms = torch.cat([linear, translation[..., None]], dim=-1)

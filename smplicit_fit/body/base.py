@@ -169,8 +169,17 @@ class BodyModel(torch.nn.Module):
             canonical, maps = self.pose_maps(shape, pose, transl, kind)
         return skinning.surface_pose_maps(canonical[0], maps[0], vertices, faces)
 
-    def unpose_points(self, points_posed, shape, pose, transl=None, kind: str = "t_pose", posed=None, canonical=None):
+    def unpose_points(self, points_posed, shape, pose, transl=None, kind: str = "t_pose", posed=None, canonical=None,
+                      posed_inverse=None):
         """Inverse of `pose_points`: posed points (B, N, 3) -> the canonical pose `kind`. posed, canonical: this
-        body's forward(shape, pose, transl) and canonical_output(shape, kind), where the caller has them already."""
-        canonical, posed, maps = self._canonical_to_posed(shape, pose, transl, kind, posed, canonical)
-        return skinning.unpose_with_nearest_vertex(points_posed, canonical.vertices, posed.vertices, maps)
+        body's forward(shape, pose, transl) and canonical_output(shape, kind), and posed_inverse:
+        invert_affine(posed.transforms), where the caller has them already (one inversion serves every kind).
+
+        The maps back, C P^-1 per vertex (P: rest -> posed, C: rest -> canonical), take one batched inversion of
+        the posed body's maps, not two (of C, then of P C^-1): a step that unposes for two canonical poses
+        inverts 13k matrices once instead of four times, and back-propagates through one inversion."""
+        canonical = self.canonical_output(shape, kind) if canonical is None else canonical
+        posed = self.forward(shape, pose, transl) if posed is None else posed
+        inverse = invert_affine(posed.transforms) if posed_inverse is None else posed_inverse
+        to_canonical = compose_affine(canonical.transforms, inverse)
+        return skinning.unpose_with_nearest_vertex(points_posed, canonical.vertices, posed.vertices, to_canonical)

@@ -7,7 +7,7 @@ import torch
 import trimesh
 from scipy.spatial import cKDTree
 
-from ..geometry.transforms import apply_affine, invert_affine
+from ..geometry.transforms import apply_affine
 
 # An edge that the nearest body vertices' maps stretch past SEAM_STRETCH times its canonical length has its
 # ends on different limbs (skin itself stretches less): there a surface posed that way would tear, and the
@@ -16,13 +16,17 @@ SEAM_STRETCH = 1.5
 SEAM_BLEND_RADIUS = 0.03  # metres
 # Skin weights that differ by more than this (L1, of 2 at most) across an edge come from different bones.
 SEAM_WEIGHT_JUMP = 1.0
+# Threads for the nearest-vertex queries: a fitting step asks a few thousand points, for which scipy's
+# threads (started per query) cost more than they save, and the second core is busy with the fit's other
+# process (`fitting.parallel`) or another batch worker.
+QUERY_WORKERS = 1
 
 
 def nearest_vertices(vertices: torch.Tensor, points: torch.Tensor) -> torch.Tensor:
     """Index (B, N) of the nearest of the vertices (B, V, 3) for each point (B, N, 3); no gradient."""
     out = []
     for verts, pts in zip(vertices.detach().cpu().numpy(), points.detach().cpu().numpy()):
-        out.append(cKDTree(verts, leafsize=16).query(pts, workers=-1)[1])
+        out.append(cKDTree(verts, leafsize=16).query(pts, workers=QUERY_WORKERS)[1])
     return torch.as_tensor(np.stack(out), dtype=torch.long, device=points.device)
 
 
@@ -50,23 +54,26 @@ def _consistent_source_vertex(points, source_vertices, target_vertices, target_t
     source_tree = cKDTree(source_vertices)
     maps = target_to_source.detach()
     points_t = torch.as_tensor(points, dtype=maps.dtype)
-    index = target_tree.query(points, workers=-1)[1]
+    index = target_tree.query(points, workers=QUERY_WORKERS)[1]
     unposed = apply_affine(maps[index], points_t).numpy()
-    check = source_tree.query(unposed, workers=-1)[1]
+    check = source_tree.query(unposed, workers=QUERY_WORKERS)[1]
     bad = np.nonzero(check != index)[0]
     if len(bad):
-        _, cand = target_tree.query(points[bad], k=candidates, workers=-1)  # (n_bad, K), nearest first
+        _, cand = target_tree.query(points[bad], k=candidates, workers=QUERY_WORKERS)  # (n_bad, K), nearest first
         trial = apply_affine(maps[cand], points_t[bad, None, :].expand(-1, candidates, -1)).numpy()
         own = np.linalg.norm(trial - source_vertices[cand], axis=-1)
-        best = source_tree.query(trial.reshape(-1, 3), workers=-1)[0].reshape(own.shape)
+        best = source_tree.query(trial.reshape(-1, 3), workers=QUERY_WORKERS)[0].reshape(own.shape)
         # 0 where the candidate is consistent; argmin keeps the nearest consistent one, or else the least wrong.
         gap = np.round(own - best, 7)
         index[bad] = cand[np.arange(len(bad)), gap.argmin(axis=1)]
     return index
 
 
-def unpose_with_nearest_vertex(points, source_vertices, target_vertices, source_to_target, candidates: int = 8):
+def unpose_with_nearest_vertex(points, source_vertices, target_vertices, target_to_source, candidates: int = 8):
     """Inverse of `pose_with_nearest_vertex`: points (B, N, 3) in the target pose back to the source pose.
+
+    target_to_source: (B, V, 3, 4) per-vertex maps target -> source pose, the inverses of the maps that
+    `pose_with_nearest_vertex` takes (the body composes them from its own maps with one inversion).
 
     Each point takes the map of a vertex chosen so that posing the result returns the point exactly: the
     nearest target vertex when that is consistent, otherwise the nearest consistent one of its `candidates`
@@ -74,7 +81,6 @@ def unpose_with_nearest_vertex(points, source_vertices, target_vertices, source_
     another limb). Differentiable in the maps, not in the discrete choice. Where skinning folds space (two
     canonical points map to one posed point) the nearer of the two is returned.
     """
-    target_to_source = invert_affine(source_to_target)
     index = [
         _consistent_source_vertex(p, s, t, m, candidates)
         for p, s, t, m in zip(
@@ -130,7 +136,11 @@ def surface_weights(canonical_vertices: np.ndarray, vertex_weights: np.ndarray, 
         return weights
     # Edges compared once per pair of body vertices they take their weights from (most share one).
     edges = _edges(faces)
-    pairs, inverse = np.unique(nearest[edges], axis=0, return_inverse=True)
+    # Each pair as one integer (a * B + b sorts as the pairs do): numpy's 1-D unique is far faster than its
+    # row-wise one (0.01 against 0.24 s for a shoe's 50k edges).
+    ends, count = nearest[edges].astype(np.int64), len(canonical_vertices)
+    keys, inverse = np.unique(ends[:, 0] * count + ends[:, 1], return_inverse=True)
+    pairs = np.stack([keys // count, keys % count], axis=1)
     jump = np.abs(table[pairs[:, 0]] - table[pairs[:, 1]]).sum(1) > SEAM_WEIGHT_JUMP
     weights[:, used] = blend_near_seams(table[nearest], vertices, faces, edges[jump[inverse.ravel()]])
     return weights

@@ -16,6 +16,7 @@ from scipy.spatial.transform import Rotation
 
 from ..body import JOINT_INDEX
 from ..body.parts import ARM_PARTS_L, ARM_PARTS_R, PART_INDEX
+from ..body.skinning import QUERY_WORKERS
 from ..geometry.transforms import HALF_TURN_X
 from .parallel import one_thread, side_by_side
 
@@ -69,8 +70,8 @@ def toe_direction(scan: np.ndarray, vertices: np.ndarray, lateral: np.ndarray) -
 def trimmed_chamfer(a_tree: cKDTree, a: np.ndarray, b: np.ndarray, keep: float = 0.85) -> float:
     """Mean of the smallest `keep` fraction of nearest distances, both ways: robust to clutter and pedestals."""
     b_tree = cKDTree(b)
-    d_ab = b_tree.query(a, workers=-1)[0]
-    d_ba = a_tree.query(b, workers=-1)[0]
+    d_ab = b_tree.query(a, workers=QUERY_WORKERS)[0]
+    d_ba = a_tree.query(b, workers=QUERY_WORKERS)[0]
     return float(np.mean(np.sort(d_ab)[: int(keep * len(d_ab))]) + np.mean(np.sort(d_ba)[: int(keep * len(d_ba))]))
 
 

@@ -13,6 +13,7 @@ import numpy as np
 import torch
 from scipy.spatial import cKDTree
 
+from ..body.skinning import QUERY_WORKERS
 from ..garment_classes import LABELS
 from ..garments.precision import network_precision
 from ..geometry.normals import vertex_normals
@@ -97,7 +98,7 @@ class BodyTerms:
     def _to_body(self, pick, vertices, normals, tree, plane):
         """Robust distance of scan points to the body: a blend of point-to-plane and point-to-point."""
         points = torch.as_tensor(self.target.points[pick], dtype=vertices.dtype)
-        _, nearest = tree.query(points.numpy(), workers=-1)
+        _, nearest = tree.query(points.numpy(), workers=QUERY_WORKERS)
         nearest = torch.as_tensor(nearest)
         offset = points - vertices[nearest]
         along = (offset * normals[nearest]).sum(-1)

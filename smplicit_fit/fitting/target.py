@@ -7,6 +7,7 @@ import torch
 import trimesh
 from scipy.spatial import cKDTree
 
+from ..body.skinning import QUERY_WORKERS
 from ..garment_classes import D_MAX, LABELS
 from ..geometry.normals import estimate_point_normals, unit_vectors
 
@@ -73,8 +74,8 @@ class ScanTarget:
         return self.class_trees[cls]
 
     def nearest(self, query: torch.Tensor) -> np.ndarray:
-        """Index (N,) of the scan point nearest to each query point (N, 3)."""
-        return self.tree.query(query.detach().cpu().numpy(), workers=-1)[1]
+        """Index (N,) of the scan point nearest to each query point (N, 3) (a step's few thousand: one thread)."""
+        return self.tree.query(query.detach().cpu().numpy(), workers=QUERY_WORKERS)[1]
 
     def signed_offsets(self, query: torch.Tensor, index=None) -> torch.Tensor:
         """Signed distance (N,) of query points (N, 3) to the scan's tangent plane at their nearest scan

@@ -19,6 +19,7 @@ class GarmentMesh:
     faces: np.ndarray
     evaluations: int = 0
     components: int = 0
+    pose_maps: np.ndarray | None = None  # (V, 3, 4) after pose_mesh: the maps that posed it from the canonical one
 
 
 def fixed_code_decoder(model: GarmentModel, body, shape: torch.Tensor, z) -> FixedCodeDecoder:
@@ -112,15 +113,19 @@ def garment_pose_maps(model: GarmentModel, body, mesh: GarmentMesh, shape, pose,
 
 
 def pose_mesh(model: GarmentModel, body, mesh: GarmentMesh, shape, pose, transl=None) -> GarmentMesh:
-    """The garment in `pose`: each vertex moved by its map from `garment_pose_maps`."""
-    posed = apply_affine(garment_pose_maps(model, body, mesh, shape, pose, transl), mesh.vertices)
-    return GarmentMesh(mesh.cls, posed, mesh.faces, mesh.evaluations, mesh.components)
+    """The garment in `pose`: each vertex moved by its map from `garment_pose_maps`, which it keeps
+    (`pose_maps`), so that a later move of the posed garment is taken back to the canonical one without
+    computing them again (`canonical_displacement`)."""
+    maps = garment_pose_maps(model, body, mesh, shape, pose, transl)
+    return GarmentMesh(mesh.cls, apply_affine(maps, mesh.vertices), mesh.faces, mesh.evaluations, mesh.components,
+                       maps)
 
 
 def canonical_displacement(model: GarmentModel, body, mesh: GarmentMesh, displacement: np.ndarray, shape, pose,
-                           transl=None) -> np.ndarray:
+                           transl=None, maps=None) -> np.ndarray:
     """The canonical-frame displacement (V, 3) of canonical `mesh` that moves its posed vertices (`pose_mesh`)
     by `displacement` (V, 3): each vertex's map inverted, so that an edited posed garment poses the same way
-    again. (Moving the vertices moves their nearest body vertices little; the map is taken where they are.)"""
-    linear = garment_pose_maps(model, body, mesh, shape, pose, transl)[:, :, :3]
-    return np.linalg.solve(linear, np.asarray(displacement, np.float64)[..., None])[..., 0]
+    again. (Moving the vertices moves their nearest body vertices little; the map is taken where they are.)
+    maps: the posed mesh's `pose_maps` for this shape and pose, where the caller has them."""
+    maps = garment_pose_maps(model, body, mesh, shape, pose, transl) if maps is None else maps
+    return np.linalg.solve(maps[:, :, :3], np.asarray(displacement, np.float64)[..., None])[..., 0]

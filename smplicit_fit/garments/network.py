@@ -108,20 +108,44 @@ class FixedCodeDecoder:
 
     The same products as `GarmentDecoder.forward` at a higher rate (the code's layers folded once).
     Gradients reach the points only (a shell's tightening); fitting, which moves the
-    code, uses the decoder itself."""
+    code, uses the decoder itself.
+
+    Evaluated in float32 without gradients (a CPU without bfloat16 hardware), the layers after the first run
+    on oneDNN's own tensors (`Tensor.to_mkldnn`, the op `torch.utils.mkldnn.MkldnnLinear` runs): torch's
+    float32 products go to MKL, which on AMD CPUs takes a path several times slower than oneDNN's (40 against
+    95-190 GFLOP/s on one Zen 4 core, `bench/bench_decoder.py`). The same products, rounded as float32 is."""
 
     def __init__(self, layers):
         self.layers = layers
+        self._onednn_layers = None  # the layers after the first as oneDNN weights, made on first use
 
     def __call__(self, points: torch.Tensor) -> torch.Tensor:
         (weight, bias), rest = self.layers[0], self.layers[1:]
         with torch.autocast(points.device.type, enabled=False):  # coordinates in float32, as `point_features`
             x = torch.relu_(torch.addmm(bias, points.float(), weight.T))
+        if self._by_onednn(points):
+            return self._rest_by_onednn(x)
         for k, (weight, bias) in enumerate(rest):
             x = torch.addmm(bias, x, weight.T)
             if k < len(rest) - 1:
                 torch.relu_(x)
         return x[:, 0]
+
+    @staticmethod
+    def _by_onednn(points: torch.Tensor) -> bool:
+        """Float32 evaluation on a CPU with oneDNN, no gradient asked (oneDNN's tensors have no autograd)."""
+        return (points.device.type == "cpu" and torch.backends.mkldnn.is_available()
+                and not torch.is_autocast_enabled("cpu") and not (torch.is_grad_enabled() and points.requires_grad))
+
+    def _rest_by_onednn(self, x: torch.Tensor) -> torch.Tensor:
+        if self._onednn_layers is None:
+            self._onednn_layers = [(weight.to_mkldnn(), bias.to_mkldnn()) for weight, bias in self.layers[1:]]
+        x = x.to_mkldnn()
+        for k, (weight, bias) in enumerate(self._onednn_layers):
+            x = torch.ops.aten.mkldnn_linear(x, weight, bias)
+            if k < len(self._onednn_layers) - 1:
+                torch.relu_(x)
+        return x.to_dense()[:, 0]
 
 
 NORMALISED_CUT_SPREAD = 0.2  # z_cut standard deviation of the trained upper, pants and skirt models: 0.15-0.37

@@ -12,7 +12,7 @@ from ...geometry.transforms import rotate_about
 from .. import losses
 from ..fit_run import FitRun
 from ..optimise import optimise, show_iterations
-from ..parallel import side_by_side
+from ..parallel import one_thread, side_by_side
 from ..recipe import BodyStage
 
 
@@ -22,7 +22,12 @@ def run(fit: FitRun, stage: BodyStage) -> FitRun:
 
 
 def fit_body(fit: FitRun, stage: BodyStage, show: bool = True):
-    """Adam over the stage's free groups from the parameters as they are; the report."""
+    """Adam over the stage's free groups from the parameters as they are, on one torch thread; the report.
+
+    A body step is hundreds of small ops and tree queries (`fitting.parallel`): on an idle machine a second
+    thread leaves it as fast (30 ms a step either way on the example scan), and where the other core is busy
+    (another worker, a forked task, the host) every op waits for the thread that is not running, which made
+    steps two to four times slower. The numbers do not depend on the thread count (`determinism`)."""
     params = fit.params
     params.free(stage.free)
     groups = params.param_groups(stage.free, stage.lr)
@@ -32,7 +37,8 @@ def fit_body(fit: FitRun, stage: BodyStage, show: bool = True):
         terms = fit.body_terms(params, stage.weights, rng, stage.points, stage.robust_scale)
         return losses.weighted_sum(terms, stage.weights), terms
 
-    report = optimise(stage, groups, evaluate, show_iterations(fit, stage) if show else None)
+    with one_thread():
+        report = optimise(stage, groups, evaluate, show_iterations(fit, stage) if show else None)
     params.free(())
     return report
 

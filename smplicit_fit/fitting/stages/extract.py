@@ -25,16 +25,22 @@ def run(fit: FitRun, stage: ExtractStage) -> FitRun:
 
     def extraction(model):
         code = params.codes[model.cls].detach()[0]
-        return lambda here: garment_mesh(model, body, shape, code, resolution=stage.resolution)
 
-    # Side by side, one thread each: two extractions on two cores finish sooner than one on two threads.
+        def task(here):
+            canonical = garment_mesh(model, body, shape, code, resolution=stage.resolution)
+            posed = pose_mesh(model, body, canonical, shape, pose, params.translation) if len(canonical.faces) else None
+            return canonical, posed
+        return task
+
+    # Side by side, one thread each: two extractions (and their posing, a second a garment) on two cores finish
+    # sooner than one on two threads.
     meshes = side_by_side([extraction(model) for model in fit.models.values()])
     fit.meshes = {}
-    for (cls, model), canonical in zip(fit.models.items(), meshes):
+    for cls, (canonical, posed) in zip(fit.models, meshes):
         if len(canonical.faces) == 0:
             fit.notes.append(f"{cls}: the fitted code gives no surface; not written")
             continue
-        fit.meshes[cls] = (canonical, pose_mesh(model, body, canonical, shape, pose, params.translation))
+        fit.meshes[cls] = (canonical, posed)
     if not fit.labelled:
         fit.target = drop_unseen(fit.meshes, fit.target, fit.notes, fit.asked, stage.min_clothed_share)
     fit.report(stage, started, terms={"garments": len(fit.meshes)})

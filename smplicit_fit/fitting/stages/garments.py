@@ -9,6 +9,7 @@ import torch
 from torch.nn.utils import parametrize
 
 from ...garments.precision import network_precision
+from ...geometry.transforms import invert_affine
 from .. import losses
 from ..fit_run import FitRun
 from ..optimise import optimise, show_iterations
@@ -130,6 +131,7 @@ def _unposed_picks(fit: FitRun, samples: dict, picks: dict, by_kind: dict, shape
     """class -> (surface, free, seen) picked points in the garment's canonical pose: one unposing per canonical
     pose for all its garments, all from the one posed body and its canonical bodies."""
     body = fit.body
+    posed_inverse = invert_affine(posed.transforms)  # shared by every canonical pose's unposing
     out = {}
     for kind, classes in by_kind.items():
         chunks = []
@@ -138,7 +140,7 @@ def _unposed_picks(fit: FitRun, samples: dict, picks: dict, by_kind: dict, shape
             chunks += [samples[cls].surface[surface], samples[cls].free[free], samples[cls].seen[seen]]
         points = torch.as_tensor(np.concatenate(chunks), dtype=body.dtype)[None]
         unposed = body.unpose_points(points, shape, pose, fit.params.translation, kind=kind, posed=posed,
-                                     canonical=canonical[kind])[0].float()
+                                     canonical=canonical[kind], posed_inverse=posed_inverse)[0].float()
         start = 0
         for cls in classes:
             ends = start + np.cumsum([len(p) for p in picks[cls]])

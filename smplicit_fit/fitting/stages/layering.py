@@ -29,7 +29,7 @@ def run(fit: FitRun, stage: LayeringStage) -> FitRun:
             continue
         canonical, posed = fit.meshes[cls]
         canonical.vertices = canonical.vertices + canonical_displacement(fit.models[cls], body, canonical, move, shape,
-                                                                         pose, params.translation)
+                                                                         pose, params.translation, posed.pose_maps)
         posed.vertices = posed.vertices + move
         moved += int(np.sum(distance > 0))
         fit.notes.append(f"{cls}: {np.mean(distance > 0):.1%} of its vertices lowered under the garment worn over "
