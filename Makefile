@@ -57,8 +57,10 @@ bench: $(STAMP)
 	$(PY) bench/bench_garment_model.py
 	$(PY) bench/bench_train.py
 	$(PY) bench/bench_fit.py
+	$(PY) bench/bench_decoder.py
 	$(PY) bench/bench_photos.py
 	$(PY) bench/bench_avatar.py
+	$(PY) bench/bench_batch.py
 	$(VENV)/bin/smplicit-fit bench --make 12 --seed 0 --out bench/results/sizer-like --force
 	$(PY) bench/summarise.py
 

@@ -97,6 +97,43 @@ def avatar_section(avatar) -> list:
     return lines
 
 
+def decoder_section(decoder) -> list:
+    """The garment decoder's rate against the machine's bfloat16 GEMM rate, from bench_decoder.py's JSON."""
+    lines = ["## Garment decoder (`bench/bench_decoder.py`)", "",
+             f"The {decoder['class']} network on {decoder['points_per_call']} points in chunks of {decoder['chunk']}; "
+             "extraction: the path mesh extraction takes (no gradient); fit: the path the fit's stages take.", "",
+             "| threads | bf16 GEMM | extraction bf16 | extraction float32 | fit bf16 | fit float32 |",
+             "|---|---|---|---|---|---|"]
+    for threads, row in decoder["threads"].items():
+        width, gemm = next(iter(row["gemm_bf16_gflops"].items()))  # at the decoder's own width
+        rates = [row["decoder"][k] for k in ("extraction_bf16", "extraction_float32", "fit_bf16", "fit_float32")]
+        cells = [f"{r['points_per_s'] / 1000:.0f}k pts/s ({r['share_of_bf16_gemm']:.0%})" for r in rates]
+        lines.append(f"| {threads} | {gemm:.0f} GFLOP/s (width {width}) | " + " | ".join(cells) + " |")
+    targets = decoder["targets"]
+    lines += ["", f"Targets: bfloat16 ≥ {targets['bf16_share_of_gemm']:.0%} of the GEMM rate, float32 ≥ "
+              f"{targets['float32_points_per_s'] / 1000:.0f}k points a second. Measured on "
+              f"{describe(decoder['machine'])}.", ""]
+    return lines
+
+
+def batch_section(batch) -> list:
+    """`smplicit-fit batch --jobs N` against one process per scan, from bench_batch.py's JSON."""
+    separate, run = batch["separate"], batch["batch"]
+    return ["## Many scans (`bench/bench_batch.py`)", "",
+            f"{batch['scans']} wardrobe scans ({batch['data']}), recipe `{batch['recipe']}`: one `smplicit-fit SCAN` "
+            f"process per scan, one after another, against `smplicit-fit batch --jobs {batch['jobs']}`, in one run.",
+            "", "| measure | result | target |", "|---|---|---|",
+            f"| separate processes: total, median a scan | {separate['total_s']:.0f} s, "
+            f"{separate['median_s']:.1f} s | |",
+            f"| batch --jobs {batch['jobs']}: total; median an input in a warm worker (fit alone) | "
+            f"{run['total_s']:.0f} s; {run['median_input_s']:.1f} s ({run['median_fit_s']:.1f} s) | |",
+            f"| throughput, batch / separate | {batch['throughput_ratio']:.2f}× ({run['scans_per_hour']:.0f} against "
+            f"{separate['scans_per_hour']:.0f} scans an hour) | ≥ {batch['target_ratio']}× |",
+            f"| outfits with the same fitted meshes, byte for byte | {batch['same_outfits']} of {batch['scans']} "
+            "| all |",
+            "", f"Measured on {describe(batch['machine'])}.", ""]
+
+
 def random_codes_cell(entry) -> str:
     """The garment table's random-codes cell: valid of seeds drawn as `sample --random` draws them, and before."""
     r = entry.get("random_codes")
@@ -249,6 +286,12 @@ def main():
     avatar = load("avatar")
     if avatar:
         lines += avatar_section(avatar)
+    decoder = load("decoder")
+    if decoder:
+        lines += decoder_section(decoder)
+    batch = load("batch")
+    if batch:
+        lines += batch_section(batch)
     sizer = load(os.path.join("sizer-like", "report"))
     if sizer:
         lines += ["## Sizer-style benchmark (`smplicit-fit bench`)", "",

@@ -5,8 +5,8 @@ from smplicit_fit.bench.run import make_data, run_bench
 from smplicit_fit.bench.sizer import list_sizer_scans
 from smplicit_fit.errors import InputError
 from smplicit_fit.fitting.recipe import load_recipe
+from smplicit_fit.staging import staged_output
 
-from .output import staged_output
 from .progress import Progress
 
 

@@ -9,8 +9,8 @@ import trimesh
 from smplicit_fit import render
 from smplicit_fit.body import load_body_model
 from smplicit_fit.errors import InputError
+from smplicit_fit.staging import staged_output
 
-from .output import staged_output
 from .progress import Progress
 
 POSE_NAMES = {"t": "t_pose", "t_pose": "t_pose", "a_star": "a_star", "a": "a_pose", "a_pose": "a_pose", "rest": "rest"}

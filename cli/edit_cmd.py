@@ -5,8 +5,8 @@ import numpy as np
 from smplicit_fit import render
 from smplicit_fit.editing.edit import parse_edits
 from smplicit_fit.garments.model import read_garment_models
+from smplicit_fit.staging import staged_output
 
-from .output import staged_output
 from .progress import Progress
 from .repose_cmd import load_input
 

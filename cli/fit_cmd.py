@@ -7,8 +7,8 @@ from smplicit_fit.fitting.recipe import load_recipe
 from smplicit_fit.garment_classes import CLASSES
 from smplicit_fit.garments.model import read_garment_models
 from smplicit_fit.scans import read_scan
+from smplicit_fit.staging import check_output_folder, staged_output
 
-from .output import check_output_folder, staged_output
 from .progress import Progress, StageBars
 
 

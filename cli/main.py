@@ -11,6 +11,7 @@ from smplicit_fit.errors import InputError
 # name -> (module of this package, one-line help)
 COMMANDS = {
     "fit": (".fit_cmd", "fit a body and separate garment meshes to a 3D scan (the main job)"),
+    "batch": (".batch_cmd", "many scans or photo sets, an outfit each: resumable, local workers or Dask/Ray"),
     "photos": (".photos_cmd", "photo set -> cameras -> scan -> fit (photogrammetry to avatar)"),
     "bench": (".bench_cmd", "Sizer-style benchmark: make or read scans, fit, score against baselines, report"),
     "sample": (".sample_cmd", "generate a garment from the garment model (prototype, latent code, PCA edits)"),
@@ -87,6 +88,8 @@ def _normalise_argv(argv):
 def _what_was_kept(command: str) -> str:
     if command == "train":  # its --out is a work folder that keeps checkpoints by design
         return "the same command resumes from the last checkpoint in --out"
+    if command == "batch":  # each outfit is whole or absent, and the summary says which
+        return "the outfits finished so far are kept (summary.csv says which); the same command goes on from there"
     return "nothing was written"
 
 

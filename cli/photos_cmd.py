@@ -7,9 +7,9 @@ from smplicit_fit.fitting.fit_photos import fit_photos
 from smplicit_fit.fitting.recipe import load_recipe
 from smplicit_fit.garment_classes import CLASSES
 from smplicit_fit.garments.model import read_garment_models
+from smplicit_fit.staging import check_output_folder, staged_output
 
 from .fit_cmd import say_outfit
-from .output import check_output_folder, staged_output
 from .progress import Progress, StageBars
 
 

@@ -4,8 +4,8 @@ import os
 from smplicit_fit.body.poses import POSE_NAMES
 from smplicit_fit.errors import InputError
 from smplicit_fit.outfit import Outfit
+from smplicit_fit.staging import staged_output
 
-from .output import staged_output
 from .progress import Progress
 
 

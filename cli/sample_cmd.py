@@ -13,9 +13,9 @@ from smplicit_fit.garment_classes import CLASSES
 from smplicit_fit.garments.generate import garment_mesh, pose_mesh
 from smplicit_fit.garments.model import TRUNCATION_SDS, load_garment_model
 from smplicit_fit.garments.sampling import random_code
+from smplicit_fit.staging import staged_output
 
 from .body_cmd import parse_key_values
-from .output import staged_output
 from .progress import Progress
 
 

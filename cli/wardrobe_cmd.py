@@ -8,10 +8,10 @@ import numpy as np
 from smplicit_fit import render
 from smplicit_fit.body import load_body_model
 from smplicit_fit.errors import InputError
+from smplicit_fit.staging import staged_output
 from smplicit_fit.wardrobe import catalog, contact_sheet, dataset, photos, scans
 from smplicit_fit.wardrobe.scan_folder import write_scan_folder
 
-from .output import staged_output
 from .progress import Progress
 
 

@@ -1,4 +1,5 @@
-"""Output folders that are either complete or absent: written in a temporary sibling, renamed at the end."""
+"""Output folders that are either complete or absent: written in a temporary sibling, renamed at the end (every
+command's --out, and each outfit of a batch)."""
 import contextlib
 import os
 import shutil
