@@ -89,6 +89,10 @@ def settings_from(args) -> tuple:
     unknown = [g for g in garments or () if g not in CLASSES]
     if unknown:
         raise InputError(f"unknown garment class(es) {', '.join(unknown)}; choose from {', '.join(CLASSES)}")
+    if args.body != "anny":  # a missing or unknown body file is one line now, not one per input
+        from smplicit_fit.body import load_body_model
+
+        load_body_model(args.body)
     models = tuple(os.path.abspath(p) for p in args.models) if args.models else None
     if models:
         from smplicit_fit.garments.model import read_garment_models

@@ -230,3 +230,15 @@ def test_a_batch_folder_in_use_or_holding_other_things_is_refused(tmp_path):
     other = _inputs(tmp_path / "elsewhere", ["a"])
     with pytest.raises(InputError, match="belongs to"):
         _run(tmp_path, other, [])
+
+
+def test_a_body_model_the_local_workers_cannot_load_fails_each_input_with_its_reason(tmp_path):
+    """A worker whose start-up raised would break the pool and read as a dead worker: it starts anyway, and
+    each fit says what is wrong."""
+    from smplicit_fit.batch.engines import LocalEngine
+
+    inputs = collect_inputs([os.path.join(os.path.dirname(__file__), "..", "examples", "scan.ply")])
+    settings = BatchSettings(out=str(tmp_path / "out"), body="smpl:/no/such/model.pkl", threads=1)
+    result = run_batch(inputs, settings, lambda s, work: LocalEngine(1, s, work))
+    assert result.rows[0]["status"] == "failed"
+    assert "not found: /no/such/model.pkl" in result.rows[0]["error"]

@@ -26,7 +26,10 @@ def _start_local_worker(settings: BatchSettings) -> None:
     # Ctrl-C reaches the whole process group: the batch's own process decides and stops its workers, so a worker
     # must not die on it half-way through writing (and print a traceback).
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    warm_up(settings)
+    try:
+        warm_up(settings)
+    except Exception:  # a worker whose initialiser raised would break the pool; each fit says what is wrong
+        pass
 
 
 class LocalEngine:
