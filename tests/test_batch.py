@@ -44,9 +44,16 @@ def _batch(args, **kwargs):
                           capture_output=True, text=True, timeout=600, **kwargs)
 
 
+def _as_at_a_terminal():
+    # Ctrl-C's default action, as a terminal's foreground job has it: a test run started in the background
+    # (`make test &`, CI) hands its children SIGINT ignored, and Python keeps an ignored SIGINT ignored.
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _start_batch(args):
     return subprocess.Popen([sys.executable, "-m", "smplicit_fit.cli.main", "batch", *args, "--recipe", TINY],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+                            preexec_fn=_as_at_a_terminal)
 
 
 def _rows(out):

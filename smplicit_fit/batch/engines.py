@@ -2,6 +2,7 @@
 cluster (--cluster). All three take the same calls from the batch's one loop (`run.run_batch`): submit an input,
 wait for any to end, read its outcome, and say when a worker died under it (WorkerLost)."""
 import concurrent.futures
+import contextlib
 import multiprocessing
 import os
 import signal
@@ -20,6 +21,19 @@ class WorkerLost(Exception):
 
 def machine_cores() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+
+
+def _children(pid: int) -> list:
+    """The process ids of a process's children (Linux's /proc; none elsewhere)."""
+    try:
+        tasks = os.listdir(f"/proc/{pid}/task")
+    except OSError:  # gone already, or no /proc
+        return []
+    found = []
+    for task in tasks:
+        with contextlib.suppress(OSError), open(f"/proc/{pid}/task/{task}/children") as handle:
+            found += [int(child) for child in handle.read().split()]
+    return found
 
 
 def _start_local_worker(settings: BatchSettings) -> None:
@@ -78,6 +92,9 @@ class LocalEngine:
             # Process, stable since Python 3.3) are killed.
             for process in list(getattr(pool, "_processes", {}).values()):
                 if process.is_alive():
+                    for child in _children(process.pid):  # a fit's forked half (fitting.parallel) first
+                        with contextlib.suppress(OSError):
+                            os.kill(child, signal.SIGKILL)
                     process.kill()
         pool.shutdown(wait=True, cancel_futures=True)
 

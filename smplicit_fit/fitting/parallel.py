@@ -48,6 +48,8 @@ def _child(task, connection):
     try:
         # Plain pickle: multiprocessing's own would hand tensors over as shared memory of an exiting process.
         connection.send_bytes(pickle.dumps(message))
+    except OSError:  # the parent is gone (a batch worker killed on Ctrl-C): nobody to tell, nothing to print
+        pass
     finally:
         connection.close()
 
