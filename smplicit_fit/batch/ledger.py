@@ -48,11 +48,12 @@ class Ledger:
         except (OSError, json.JSONDecodeError):
             return None
 
-    def state(self, item: BatchInput) -> str:
-        """'done', 'failed' (its last run failed) or 'pending' (never ended)."""
+    def state(self, item: BatchInput, entry: dict | None = None) -> str:
+        """'done', 'failed' (its last run failed) or 'pending' (never ended). entry: the input's entry where the
+        caller has read it already."""
         if self.is_done(item.name):
             return "done"
-        entry = self.entry(item.name)
+        entry = self.entry(item.name) if entry is None else entry
         return "failed" if entry and entry.get("status") == "failed" else "pending"
 
     def record(self, item: BatchInput, outcome: dict, attempts: int) -> dict:

@@ -23,8 +23,8 @@ def _outfit_record(folder: str) -> dict:
 
 
 def _row(item, ledger: Ledger) -> dict:
-    state = ledger.state(item)
     entry = ledger.entry(item.name) or {}
+    state = ledger.state(item, entry)
     row = dict.fromkeys(COLUMNS, "")
     row.update(name=item.name, input=item.path, kind=item.kind, status=state, attempts=entry.get("attempts", 0))
     if state == "failed":
