@@ -30,11 +30,13 @@ demo: $(STAMP)
 demo-photos: $(STAMP)
 	$(VENV)/bin/smplicit-fit photos examples/photos/images --out photo-outfit --height 1.64 --force
 
-# Retrain the shipped garment models from their recorded recipes (hours on 2 cores; resumable).
+# Retrain the shipped garment models and the scan segmentation from their recorded recipes (hours on 2 cores;
+# resumable).
 weights: $(STAMP)
 	for c in upper pants skirt shoes hair; do \
 		$(VENV)/bin/smplicit-fit train $$c --out runs/$$c --seed 0 && cp runs/$$c/$$c.pt smplicit_fit/garments/weights/$$c.pt || exit 1; \
 	done
+	$(VENV)/bin/smplicit-fit train segment --out runs/segment --seed 0 && cp runs/segment/segment.pt smplicit_fit/segmentation/weights/segment.pt
 
 # The avatar's real consumers the tests drive: Blender, Chromium, the Khronos glTF validator (a test that needs
 # one skips, saying why, only where it cannot be installed).
@@ -61,6 +63,7 @@ bench: $(STAMP)
 	$(PY) bench/bench_photos.py
 	$(PY) bench/bench_avatar.py
 	$(PY) bench/bench_batch.py
+	$(PY) bench/bench_segment.py
 	$(VENV)/bin/smplicit-fit bench --make 12 --seed 0 --out bench/results/sizer-like --force
 	$(PY) bench/summarise.py
 

@@ -134,6 +134,46 @@ def batch_section(batch) -> list:
             "", f"Measured on {describe(batch['machine'])}.", ""]
 
 
+def segment_section(segment) -> list:
+    """Scans without labels, from bench_segment.py's JSON: accuracy, IoU, the unlabelled fits' cost per class."""
+    s, targets = segment["summary"], segment["targets"]
+    lines = ["## Scans without labels (`bench/bench_segment.py`)", "",
+             f"{segment['data']['scans']} held-out wardrobe scans (seed {segment['data']['seed']}; colours, noise, "
+             "holes, gaps under the arms and between the legs, missing soles, supports, some bare torsos and legs), "
+             f"each fitted with recipe `{segment['recipe']}` with its labels, without labels with its colours, and "
+             "without either. Labels: the fit's labels.npy against the truth.", "",
+             "| measure | with colour | without colour | target |", "|---|---|---|---|",
+             f"| vertex accuracy, median | {s['colour']['accuracy_median']:.1%} | "
+             f"{s['colourless']['accuracy_median']:.1%} | ≥ {targets['accuracy_colour_median']:.0%} with colour, "
+             f"≥ {targets['accuracy_colourless_median']:.0%} without |",
+             f"| vertex accuracy, worst | {s['colour']['accuracy_worst']:.1%} | "
+             f"{s['colourless']['accuracy_worst']:.1%} | ≥ {targets['accuracy_colourless_worst']:.0%} without |"]
+    for name, target in targets["iou"].items():
+        cells = [fmt(s[v]["iou"].get(name), 2) if s[v]["iou"].get(name) is not None else "–"
+                 for v in ("colour", "colourless")]
+        lines.append(f"| IoU {name} | {cells[0]} | {cells[1]} | ≥ {target} |")
+    lines.append(f"| scans with a garment they do not wear | {s['colour']['scans_with_extra_garment']} | "
+                 f"{s['colourless']['scans_with_extra_garment']} | ≤ 1 in 20 |")
+    lines.append(f"| segment stages' seconds in a fit (median) | {s['colour']['segment_seconds_median']:.1f} s | "
+                 f"{s['colourless']['segment_seconds_median']:.1f} s | ≤ {targets['segment_seconds']:.0f} s |")
+    lines += ["", "Scan → garment error per class, median mm: labelled fit / unlabelled with colour / without; "
+              f"in brackets the scans within {targets['error_ratio']}× (or +{targets['error_margin_mm']:.0f} mm) "
+              "of the labelled fit.", "", "| class | labelled | unlabelled, colour | unlabelled, no colour |",
+              "|---|---|---|---|"]
+    for cls, row in s["colour"]["error_ratio"].items():
+        cells = []
+        for version in ("colour", "colourless"):
+            e = s[version]["error_ratio"][cls]
+            value = "–" if e["unlabelled_mm_median"] is None else f"{e['unlabelled_mm_median']:.1f}"
+            missed = f", {e['missed']} not fitted" if e["missed"] else ""
+            cells.append(f"{value} ({e['within_target']} of {e['scans']}{missed})")
+        lines.append(f"| {cls} | {row['labelled_mm_median']:.1f} | {cells[0]} | {cells[1]} |")
+    lines += ["", f"Fit time, median: {s['labelled_seconds_median']:.0f} s labelled, "
+              f"{s['colour']['seconds_median']:.0f} s and {s['colourless']['seconds_median']:.0f} s unlabelled. "
+              f"Measured on {describe(segment['machine'])}.", ""]
+    return lines
+
+
 def random_codes_cell(entry) -> str:
     """The garment table's random-codes cell: valid of seeds drawn as `sample --random` draws them, and before."""
     r = entry.get("random_codes")
@@ -292,6 +332,9 @@ def main():
     batch = load("batch")
     if batch:
         lines += batch_section(batch)
+    segment = load("segment")
+    if segment:
+        lines += segment_section(segment)
     sizer = load(os.path.join("sizer-like", "report"))
     if sizer:
         lines += ["## Sizer-style benchmark (`smplicit-fit bench`)", "",

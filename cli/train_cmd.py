@@ -14,11 +14,13 @@ from smplicit_fit.garments.training import TrainingRecipe, make_training_garment
 from smplicit_fit.resources import recipe_path
 from smplicit_fit.wardrobe import catalog
 
+from . import train_segment_cmd
 from .progress import Progress
 
 
 def add_arguments(parser):
-    parser.add_argument("cls", metavar="CLASS", help=f"garment class: {', '.join(CLASSES)}")
+    parser.add_argument("cls", metavar="CLASS", help=f"garment class ({', '.join(CLASSES)}), or segment: the network "
+                                                     "that labels scans without labels")
     parser.add_argument("--out", required=True, help="work folder: data/, checkpoint.pt, CLASS.pt, log.jsonl, loss.png")
     parser.add_argument("--config", help="training recipe (default: the shipped smplicit_fit/recipes/train-CLASS.toml)")
     parser.add_argument("--body",
@@ -53,8 +55,10 @@ def _make_data(recipe, folder, jobs, progress):
 
 
 def run(args):
+    if args.cls == "segment":
+        return train_segment_cmd.run(args)
     if args.cls not in CLASSES:
-        raise InputError(f"unknown garment class {args.cls!r}; choose from {', '.join(CLASSES)}")
+        raise InputError(f"unknown garment class {args.cls!r}; choose from {', '.join(CLASSES)}, or segment")
     if args.device == "cuda" and not torch.cuda.is_available():
         raise InputError("--device cuda: no CUDA device is available here")
     recipe = load_toml(args.config or recipe_path(f"train-{args.cls}.toml"), TrainingRecipe)

@@ -84,7 +84,7 @@ def test_report_table_layout():
                 "seconds": 10, "body_error_mm": 12.0}
 
     scans = [{"name": f"s{k}", "sleeves": sleeve, "methods": {m: method_scores(k + 1.0) for m in
-              ("body only", "body + offsets", "smplicit-fit", "smplicit-fit fast")}}
+              ("body only", "body + offsets", "smplicit-fit", "smplicit-fit unlabelled", "smplicit-fit fast")}}
              for k, sleeve in enumerate(("short", "long"))]
     summary = table(scans)
     row = summary["smplicit-fit"]["table2"]
@@ -106,7 +106,9 @@ def test_two_scan_bench_writes_a_well_formed_report(tmp_path):
         assert (tmp_path / name).exists(), name
     data = json.loads((tmp_path / "report.json").read_text())
     assert len(data["scans"]) == 2
-    assert set(data["summary"]) == {"body only", "body + offsets", "smplicit-fit", "smplicit-fit fast"}
+    assert set(data["summary"]) == {"body only", "body + offsets", "smplicit-fit", "smplicit-fit unlabelled",
+                                    "smplicit-fit fast"}
+    assert all(0 <= s["methods"]["smplicit-fit unlabelled"]["label_accuracy"] <= 1 for s in data["scans"])
     text = (tmp_path / "report.md").read_text()
     assert "| smplicit-fit |" in text and "paper, real SIZER scans" in text
     upper = [s["methods"]["smplicit-fit"]["classes"]["upper"]["to_surface_mm"] for s in data["scans"]]

@@ -1,17 +1,20 @@
 """Scoring one scan with every method in the same run: body only, body + offsets, smplicit-fit (default and
-fast recipes). Each method's per-class surface is what it offers as that garment: smplicit-fit its garment
-mesh; the baselines the part of their surface whose nearest scan point carries the class's label."""
+fast recipes), and smplicit-fit on the scan without its labels (default recipe: the segmentation finds them;
+its garments are scored against the true labels, so the cost of having no labels shows per class). Each
+method's per-class surface is what it offers as that garment: smplicit-fit its garment mesh; the baselines the
+part of their surface whose nearest scan point carries the class's label."""
+import dataclasses
 import time
 
 import numpy as np
 from scipy.spatial import cKDTree
 
-from ..garment_classes import CLASSES, LABELS
+from ..garment_classes import CLASSES, IGNORE_LABEL, LABELS
 from ..geometry.transforms import apply_transform
 from . import metrics
 from .baselines import fit_offsets
 
-METHODS = ("body only", "body + offsets", "smplicit-fit", "smplicit-fit fast")
+METHODS = ("body only", "body + offsets", "smplicit-fit", "smplicit-fit unlabelled", "smplicit-fit fast")
 
 
 def class_region_faces(vertices, faces, scan_points, scan_labels, cls):
@@ -48,9 +51,12 @@ def evaluate_scan(scan, truth_body_vertices, truth_classes, fit, recipes=("scan"
     classes = [c for c in CLASSES if np.sum(labels == LABELS[c]) >= 200]
     results = {}
     outfits = {}
-    for method, recipe in (("smplicit-fit", recipes[0]), ("smplicit-fit fast", recipes[1])):
+    unlabelled = dataclasses.replace(scan, labels=None)
+    runs = (("smplicit-fit", recipes[0], scan), ("smplicit-fit unlabelled", recipes[0], unlabelled),
+            ("smplicit-fit fast", recipes[1], scan))
+    for method, recipe, given in runs:
         started = time.perf_counter()
-        outfit = fit(scan, recipe)
+        outfit = fit(given, recipe)
         seconds = time.perf_counter() - started
         outfits[method] = outfit
         to_canonical = np.linalg.inv(outfit.to_scan)
@@ -66,6 +72,9 @@ def evaluate_scan(scan, truth_body_vertices, truth_classes, fit, recipes=("scan"
             "missed": sorted(set(truth_classes) - set(meshes)),
             "hallucinated": sorted(set(meshes) - set(truth_classes)),
         }
+        if given is unlabelled:
+            known = labels != IGNORE_LABEL
+            results[method]["label_accuracy"] = float(np.mean(outfit.labels[known] == labels[known]))
     default = outfits["smplicit-fit"]
     to_canonical = np.linalg.inv(default.to_scan)
     body = apply_transform(to_canonical, default.body_vertices)

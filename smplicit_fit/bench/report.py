@@ -54,11 +54,19 @@ def table(scans: list) -> dict:
             "missed": sum(len(s["methods"][method].get("missed", [])) for s in scans),
             "hallucinated": sum(len(s["methods"][method].get("hallucinated", [])) for s in scans),
         }
+        accuracies = [s["methods"][method]["label_accuracy"] for s in scans if "label_accuracy" in s["methods"][method]]
+        if accuracies:
+            out[method]["label_accuracy_median"] = float(np.median(accuracies))
     return out
 
 
 def _fmt(value, digits=2):
     return "–" if value is None else f"{value:.{digits}f}"
+
+
+def _accuracy_note(summary) -> str:
+    accuracy = summary["smplicit-fit unlabelled"].get("label_accuracy_median")
+    return "." if accuracy is None else f"; its labels matched the truth on a median {100 * accuracy:.1f} % of points."
 
 
 def write_report(folder: str, scans: list, machine: dict, settings: dict) -> dict:
@@ -109,7 +117,8 @@ def write_report(folder: str, scans: list, machine: dict, settings: dict) -> dic
         "the clothed surface; 'body + offsets' displaces each body vertex along its normal (smoothness-regularised);",
         "both use, for each garment, the part of their surface nearest to that garment's scan points. Times of the",
         "baselines count the body fit they start from. Missed/hallucinated: garments in the ground truth not",
-        "fitted, and fitted garments not in the ground truth.",
+        "fitted, and fitted garments not in the ground truth. 'smplicit-fit unlabelled' fits the scan without its",
+        "labels (the default recipe segments it) and is scored against the true labels" + _accuracy_note(summary),
         "",
         f"Machine: {machine}",
         "",

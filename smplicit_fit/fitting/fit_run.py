@@ -46,6 +46,7 @@ class FitRun:
     meshes: dict = field(default_factory=dict)  # class -> (canonical, posed) GarmentMesh (set by `extract`)
     notes: list = field(default_factory=list)
     segment_notes: list = field(default_factory=list)  # the latest segmentation's notes (also in `notes`)
+    segmented_by: str = ""  # the latest segment stage's method: "model" or "rules" ("" before one, or labelled)
     reports: list = field(default_factory=list)
     started: float = field(default_factory=time.perf_counter)
 

@@ -23,6 +23,7 @@ BODY_TERMS = ("skin", "inside", "garment_attract", "coverage", "joints", "pose_p
               "silhouette_coverage")
 GARMENT_TERMS = ("surface", "free_space", "false_cloth", "latent", "pose_prior", "skin", "inside", "silhouette")
 SCHEDULES = ("constant", "linear", "cosine")
+SEGMENT_METHODS = ("model", "rules")
 
 
 @dataclass
@@ -76,9 +77,12 @@ class SegmentStage:
 
     name: str
     kind: str = "segment"
-    lower_iterations: int = 40  # code iterations of each lower-garment model when telling pants from a skirt
-    lower_points: int = 3000  # scan points each of those fits uses
-    colours: bool = True  # points coloured like the confidently bare ones count as skin (scans with colours)
+    method: str = "model"  # model: the shipped segmentation network (`segmentation`); rules: offsets and body parts
+    network: str = ""  # a segmentation network file (`smplicit-fit train segment`) instead of the shipped one
+    # rules: code iterations of each lower-garment model when telling pants from a skirt, and the points they use
+    lower_iterations: int = 40
+    lower_points: int = 3000
+    colours: bool = True  # use the scan's colours where it has them
 
 
 @dataclass
@@ -92,6 +96,7 @@ class HairStage:
     points: int = 3000  # scan points that fit uses
     drop: float = 0.30  # metres under the neck joint down to which the back is left out of it
     margin: float = 0.006  # metres outside that surface beyond which a back point is hair
+    after_model: bool = False  # also on labels the segmentation network gave (it finds long hair itself)
 
 
 @dataclass
@@ -112,6 +117,7 @@ class RelabelStage:
     name: str
     kind: str = "relabel"
     margin: float = 0.006  # metres beyond the threshold within which a point is a garment's
+    after_model: bool = False  # also on labels the segmentation network gave
 
 
 @dataclass
@@ -190,6 +196,8 @@ def validate(recipe: Recipe, source: str) -> Recipe:
         if stage.kind in NEEDS and NEEDS[stage.kind] not in seen:
             raise InputError(f"{where}: a {stage.kind} stage needs a {NEEDS[stage.kind]} stage before it")
         seen.add(stage.kind)
+        if isinstance(stage, SegmentStage) and stage.method not in SEGMENT_METHODS:
+            raise InputError(f"{where}.method: {stage.method!r} is not one of {', '.join(SEGMENT_METHODS)}")
         if isinstance(stage, OptimisedStage):
             _validate_optimised(stage, where)
     return recipe

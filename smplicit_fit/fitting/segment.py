@@ -1,4 +1,5 @@
-"""Segmenting an unlabelled scan into skin and garment classes, from a body fitted inside it.
+"""Segmenting an unlabelled scan into skin and garment classes by rules on a body fitted inside it: a segment
+stage's `method = "rules"` (the default is the learnt network, `segmentation`).
 
 A scan point is skin where it lies on the body; otherwise it belongs to the garment class of the body part
 it covers (trunk and arms: upper; legs: the lower garment; feet: shoes; top and back of the head: hair).

@@ -1,6 +1,7 @@
 """The project's layout of a labelled synthetic scan with its ground truth (what `bench --data` reads).
 
-    <name>/scan.ply       the scan, per-vertex `label` (0 skin, 1 upper, 2 pants, 3 skirt, 4 shoes, 5 hair)
+    <name>/scan.ply       the scan, per-vertex `label` (0 skin, 1 upper, 2 pants, 3 skirt, 4 shoes, 5 hair, 255
+                          a support), and colours when made with them
     <name>/truth.npz      body shape, pose (relative to the T-pose), posed body vertices; posed garments
     <name>/outfit.json    body model, and per garment its class, type and parameter vector
 """
@@ -16,7 +17,8 @@ from .garment import Garment
 
 def write_scan_folder(path, scan, body_name: str, seed=None) -> None:
     os.makedirs(path, exist_ok=True)
-    write_scan_ply(os.path.join(path, "scan.ply"), scan.vertices, scan.faces, labels=scan.labels)
+    write_scan_ply(os.path.join(path, "scan.ply"), scan.vertices, scan.faces, labels=scan.labels,
+                   colors=getattr(scan, "colors", None))
     arrays = {
         "body_shape": scan.body_shape,
         "body_pose": scan.body_pose,

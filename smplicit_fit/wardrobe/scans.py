@@ -6,6 +6,7 @@ reach is kept, as a scanner sees it; a Poisson reconstruction closes it as scann
 each vertex is labelled by the surface it came from (0 skin, 1 upper, 2 pants, 3 skirt, 4 shoes,
 5 hair); optional noise and holes. Ground truth keeps the body, the posed garments and the outfit.
 """
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -15,9 +16,9 @@ import trimesh
 from scipy.spatial import cKDTree
 
 from ..body import JOINT_INDEX
-from ..garment_classes import LABELS
+from ..garment_classes import IGNORE_LABEL, LABELS
 from ..geometry.transforms import apply_affine
-from . import catalog
+from . import catalog, colours
 from .bodies import sample_shape
 from .body_context import BodyContext
 from .garment import Garment
@@ -57,6 +58,14 @@ class ScanOptions:
     hair_probability: float = 0.6
     two_layers_probability: float = 0.25
     skirt_probability: float = 0.3
+    # What a real scanner and its software add (the segmentation's training data; off elsewhere):
+    colour: bool = False  # per-vertex colours: skin tone, garment colours and prints, shading (`colours`)
+    support_probability: float = 0.0  # a floor patch or a pedestal under the feet, labelled 255, merged by Poisson
+    armpit_hole_probability: float = 0.0  # per arm: a hole under it, where no camera saw
+    crotch_hole_probability: float = 0.0  # a hole between the legs
+    missing_soles_probability: float = 0.0  # nothing under the feet: the soles stood on the floor
+    bare_upper_probability: float = 0.0  # no upper garment (a bare torso)
+    bare_lower_probability: float = 0.0  # no lower garment (bare legs)
 
 
 @dataclass
@@ -69,6 +78,13 @@ class SyntheticScan:
     body_vertices: np.ndarray  # posed
     garments: list  # posed Garment objects (canonical ones are rebuilt from params)
     outfit: list = field(default_factory=list)  # per garment: class, type, params
+    colors: np.ndarray | None = None  # (N, 3) uint8 when ScanOptions.colour
+
+
+def chance(rng, probability: float) -> bool:
+    """True with the probability; draws nothing when it is 0, so that scans made without an option stay the
+    scans they were."""
+    return probability > 0 and rng.random() < probability
 
 
 def sample_pose(body, shape, rng) -> torch.Tensor:
@@ -93,7 +109,7 @@ def sample_outfit(ctx: BodyContext, rng, options: ScanOptions) -> list:
                 return garment
         return None
 
-    inner = draw("upper")
+    inner = None if chance(rng, options.bare_upper_probability) else draw("upper")
     outfit = [inner]
     if inner is not None and inner.type != "jacket" and rng.random() < options.two_layers_probability:
         # An open jacket over the first layer: looser than it, so that it lies outside.
@@ -101,7 +117,8 @@ def sample_outfit(ctx: BodyContext, rng, options: ScanOptions) -> list:
         if jacket is not None:
             params = dict(jacket.params, loose=min(1.0, max(jacket.params["loose"], inner.params["loose"] + 0.3)))
             outfit.append(catalog.build_from_params(ctx, "upper", "jacket", params))
-    lower = draw("skirt" if rng.random() < options.skirt_probability else "pants")
+    bare_legs = chance(rng, options.bare_lower_probability)
+    lower = None if bare_legs else draw("skirt" if rng.random() < options.skirt_probability else "pants")
     if lower is not None and inner is not None:
         outfit[0], lower = _layer(ctx, inner, lower, tucked=rng.random() < 0.4)
         if len(outfit) > 1 and outfit[1].type == "jacket":  # the jacket stays outside the lower garment
@@ -122,6 +139,22 @@ def sample_outfit(ctx: BodyContext, rng, options: ScanOptions) -> list:
             outfit.append(catalog.build_from_params(ctx, "hair", hair.type,
                                                     dict(hair.params, lift=min(1.0, loosest + 0.1))))
     return [g for g in outfit if g is not None]
+
+
+def chosen_outfit(ctx: BodyContext, rng, wanted) -> list:
+    """Canonical garments of a named outfit: `wanted` lists (class, type, {parameter: value}) and the other
+    parameters of each are drawn; an upper and a lower garment are layered (the top over), and long hair lies
+    over the top. For scans of one particular case: a tight long-sleeved top, shorts over bare legs."""
+    garments = []
+    for cls, type_name, overrides in wanted:
+        entry = catalog.garment_type(cls, type_name)
+        params = dataclasses.replace(entry.sample(type_name, rng), **overrides)
+        garments.append(entry.build(ctx, params, type_name))
+    upper = next((k for k, g in enumerate(garments) if g.cls == "upper"), None)
+    lower = next((k for k, g in enumerate(garments) if g.cls in ("pants", "skirt")), None)
+    if upper is not None and lower is not None:
+        garments[upper], garments[lower] = _layer(ctx, garments[upper], garments[lower], tucked=False)
+    return garments
 
 
 def _layer(ctx: BodyContext, upper_garment: Garment, lower_garment: Garment, tucked: bool):
@@ -226,11 +259,13 @@ def reconstruct(points, normals, options: ScanOptions, rng):
     return np.asarray(mesh.vertices), np.asarray(mesh.triangles)
 
 
-def punch_holes(vertices, faces, count, rng, radius=(0.03, 0.07)):
-    """Remove `count` round patches; returns the remaining vertices, faces and the kept vertex indices."""
-    centres = vertices[rng.choice(len(vertices), count, replace=False)]
+def punch_holes(vertices, faces, count, rng, radius=(0.03, 0.07), centres=None, drop=None):
+    """Remove `count` round patches at random vertices (or at `centres` (M, 3)), and the vertices in `drop`
+    (a mask); returns the remaining vertices, faces and the kept vertex indices."""
+    if centres is None:
+        centres = vertices[rng.choice(len(vertices), count, replace=False)]
     tree = cKDTree(vertices)
-    drop = np.zeros(len(vertices), bool)
+    drop = np.zeros(len(vertices), bool) if drop is None else drop.copy()
     for c in centres:
         drop[tree.query_ball_point(c, rng.uniform(*radius))] = True
     keep_faces = faces[~drop[faces].any(1)]
@@ -240,11 +275,44 @@ def punch_holes(vertices, faces, count, rng, radius=(0.03, 0.07)):
     return vertices[used], remap[keep_faces], used
 
 
-def make_scan(body, rng: np.random.Generator, options: ScanOptions = ScanOptions()) -> SyntheticScan:
+def support_mesh(floor_y: float, centre: np.ndarray, rng) -> tuple:
+    """A floor patch (a thin square slab) or a pedestal (a low cylinder) whose top is at floor_y, under the
+    person's centre (3,): (vertices, faces)."""
+    if rng.random() < 0.5:
+        side = rng.uniform(0.8, 1.4)
+        mesh = trimesh.creation.box((side, 0.02, side))
+        top = 0.01
+    else:
+        height = rng.uniform(0.05, 0.3)
+        mesh = trimesh.creation.cylinder(radius=rng.uniform(0.3, 0.45), height=height, sections=48)
+        mesh.apply_transform(trimesh.transformations.rotation_matrix(np.pi / 2, [1, 0, 0]))
+        top = height / 2
+    return np.asarray(mesh.vertices) + [centre[0], floor_y - top, centre[2]], np.asarray(mesh.faces)
+
+
+def _scanner_gaps(vertices, labels, joints, options: ScanOptions, rng):
+    """Hole centres (M, 3) under the arms and between the legs, and the sole vertices (a mask) to drop."""
+    centres = []
+    for side in ("left", "right"):
+        if chance(rng, options.armpit_hole_probability):
+            shoulder = joints[JOINT_INDEX[f"{side}_shoulder"]]
+            centres.append(shoulder * [0.8, 1, 1] + [0, -0.09, 0] + [0, 0, joints[0, 2] - shoulder[2]])
+    if chance(rng, options.crotch_hole_probability):
+        hips = 0.5 * (joints[JOINT_INDEX["left_hip"]] + joints[JOINT_INDEX["right_hip"]])
+        centres.append(hips + [0, -0.1, 0])
+    soles = np.zeros(len(vertices), bool)
+    if chance(rng, options.missing_soles_probability):
+        person = labels != IGNORE_LABEL
+        soles = person & (vertices[:, 1] < vertices[person, 1].min() + 0.012)
+    return np.array(centres).reshape(-1, 3), soles
+
+
+def make_scan(body, rng: np.random.Generator, options: ScanOptions = ScanOptions(), outfit=None) -> SyntheticScan:
+    """A scan of a drawn body in a drawn outfit, or in the named one (`chosen_outfit`'s list; [] bare)."""
     shape = torch.as_tensor(sample_shape(body, rng), dtype=body.dtype)[None]
     ctx = BodyContext(body, shape)
     pose = sample_pose(body, shape, rng)
-    outfit = sample_outfit(ctx, rng, options)
+    outfit = sample_outfit(ctx, rng, options) if outfit is None else chosen_outfit(ctx, rng, outfit)
     posed = []
     for garment in outfit:
         parts = [garment, mirrored_shoe(garment)] if garment.cls == "shoes" else [garment]
@@ -253,6 +321,9 @@ def make_scan(body, rng: np.random.Generator, options: ScanOptions = ScanOptions
         body_out = body.forward(shape, pose)
     body_vertices = body_out.vertices[0].numpy().astype(np.float64)
     meshes = [(body_vertices, body.faces, LABELS["skin"])] + [(g.vertices, g.faces, LABELS[g.cls]) for g in posed]
+    if chance(rng, options.support_probability):
+        person = np.concatenate([m[0] for m in meshes])
+        meshes.append((*support_mesh(float(person[:, 1].min()), person.mean(0), rng), IGNORE_LABEL))
     points, normals, point_labels = visible_points(meshes, options, rng)
     vertices, faces = reconstruct(points, normals, options, rng)
     # Each vertex takes the label of the nearest seen point.
@@ -260,9 +331,15 @@ def make_scan(body, rng: np.random.Generator, options: ScanOptions = ScanOptions
     if options.noise > 0:
         vertex_normals = trimesh.Trimesh(vertices, faces, process=False).vertex_normals
         vertices = vertices + vertex_normals * rng.normal(0, options.noise, (len(vertices), 1))
-    if options.holes > 0:
-        vertices, faces, kept = punch_holes(vertices, faces, options.holes, rng)
+    centres, soles = _scanner_gaps(vertices, labels, body_out.joints[0].numpy(), options, rng)
+    if options.holes > 0 or len(centres) or soles.any():
+        vertices, faces, kept = punch_holes(vertices, faces, options.holes, rng, centres=np.concatenate(
+            [vertices[rng.choice(len(vertices), options.holes, replace=False)], centres]), drop=soles)
         labels = labels[kept]
+    colors = None
+    if options.colour:
+        normals = trimesh.Trimesh(vertices, faces, process=False).vertex_normals
+        colors = colours.vertex_colours(colours.draw_look(rng), vertices, normals, labels, rng)
     return SyntheticScan(
         vertices=vertices,
         faces=faces,
@@ -272,4 +349,5 @@ def make_scan(body, rng: np.random.Generator, options: ScanOptions = ScanOptions
         body_vertices=body_vertices,
         garments=posed,
         outfit=[{"class": g.cls, "type": g.type, "params": g.params} for g in outfit],
+        colors=colors,
     )

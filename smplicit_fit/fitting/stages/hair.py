@@ -11,7 +11,8 @@ from ..recipe import HairStage
 
 
 def run(fit: FitRun, stage: HairStage) -> FitRun:
-    if fit.labelled or (fit.asked and "hair" not in fit.asked):
+    if fit.labelled or (fit.asked and "hair" not in fit.asked) \
+            or (fit.segmented_by == "model" and not stage.after_model):
         return fit
     started = time.perf_counter()
     labels, count = segment.long_hair_by_models(fit.body, fit.params, fit.target, fit.target.labels,

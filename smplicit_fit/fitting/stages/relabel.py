@@ -8,7 +8,8 @@ from ..recipe import RelabelStage
 
 
 def run(fit: FitRun, stage: RelabelStage) -> FitRun:
-    if fit.labelled or not fit.models:
+    if fit.labelled or not fit.models \
+            or (fit.segmented_by == "model" and not stage.after_model):
         return fit
     started = time.perf_counter()
     fit.relabelled(segment.relabel_by_models(fit.body, fit.params, fit.target, fit.target.labels, fit.models,

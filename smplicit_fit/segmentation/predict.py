@@ -1,0 +1,153 @@
+"""Labels for an unlabelled scan from the shipped segmentation network, smoothed on the scan's neighbour graph
+and made to agree with the garment models.
+
+The network's class probabilities are the data term of a graph cut over the neighbour graph (alpha
+expansion, `gco`): a label changes along as short a border as the scores allow, so no speckle of one class
+lies inside another. Then the labels are made to agree with what the garment models are: one lower garment
+(every pants or skirt point takes the one of the two with more probability over them), hair that starts on
+the scalp (a piece of hair that does not reach the head takes its next class), shoes only on the feet and
+ankles, and no garment piece too small to be one.
+"""
+import os
+from dataclasses import dataclass
+
+import gco
+import numpy as np
+import torch
+import trimesh
+from scipy.spatial import cKDTree
+
+from ..body import PART_INDEX
+from ..errors import InputError
+from ..garment_classes import LABELS
+from .features import FEATURE_NAMES, ScanFeatures, colour_columns, network_input, scan_features
+from .network import SegmentNet
+
+WEIGHTS = os.path.join(os.path.dirname(__file__), "weights", "segment.pt")
+SMOOTHNESS = 0.6  # graph-cut cost of one neighbour pair with different labels, in units of -log(probability)
+SHOE_PARTS = ("foot_l", "foot_r", "lowerleg_l", "lowerleg_r")
+MIN_PIECE = 60  # points: a garment piece smaller than this takes its next class
+# Points the network labels on one scan: its neighbourhoods were learnt on wardrobe scans of about this many
+# vertices, so a denser scan is labelled on a random subset of this size (each other point then takes its
+# nearest labelled point's label): the neighbour graph spans the same centimetres on any scan.
+SEGMENT_POINTS = 30000
+
+
+@dataclass
+class Segmenter:
+    """The network and what it was trained with (its recipe, seed and held-out scores)."""
+
+    net: SegmentNet
+    record: dict
+
+    def probabilities(self, features: ScanFeatures, colour: bool = True) -> np.ndarray:
+        """Class probabilities (N, CLASS_COUNT) of the points; colour=False scores them as if colourless."""
+        inputs = network_input(features.values, features.neighbours)
+        if not colour:
+            inputs[:, colour_columns(features.values.shape[1])] = 0
+        with torch.no_grad():
+            return torch.softmax(self.net(torch.as_tensor(inputs)), 1).numpy()
+
+
+_LOADED = {}
+
+
+def load_segmenter(path: str = WEIGHTS) -> Segmenter:
+    """The network in `path` (default: the shipped one), loaded once per process."""
+    if path not in _LOADED:
+        if not os.path.isfile(path):
+            raise InputError(f"no segmentation network at {path}: train one with `smplicit-fit train segment`")
+        record = torch.load(path, map_location="cpu", weights_only=True)
+        if record["features"] != list(FEATURE_NAMES):
+            raise InputError(f"{path} was trained on other features; retrain it with `smplicit-fit train segment`")
+        net = SegmentNet(record["inputs"], record["width"], record["layers"])
+        net.load_state_dict(record["state"])
+        net.eval()
+        _LOADED[path] = Segmenter(net, record)
+    return _LOADED[path]
+
+
+def graph_edges(neighbours: np.ndarray) -> np.ndarray:
+    """Unique undirected pairs (E, 2), smaller index first, of a neighbour graph (N, K); no self pairs."""
+    rows = np.repeat(np.arange(len(neighbours)), neighbours.shape[1])
+    cols = neighbours.ravel()
+    pairs = np.sort(np.stack([rows, cols], 1), axis=1)
+    pairs = pairs[pairs[:, 0] != pairs[:, 1]]
+    return np.unique(pairs, axis=0).astype(np.int32)
+
+
+def smoothed_labels(probabilities: np.ndarray, edges: np.ndarray, smoothness: float = SMOOTHNESS) -> np.ndarray:
+    """Labels (N,) minimising -log p over the points plus `smoothness` per edge across a label change."""
+    unary = -np.log(np.clip(probabilities, 1e-6, 1.0))
+    pairwise = smoothness * (1 - np.eye(probabilities.shape[1]))
+    return gco.cut_general_graph(edges, np.ones(len(edges)), unary.astype(np.float64), pairwise,
+                                 init_labels=probabilities.argmax(1).astype(np.int32)).astype(np.uint8)
+
+
+def _pieces(labels, edges, chosen) -> np.ndarray:
+    """Connected piece index (N,) of the chosen points over the graph's edges (-1 elsewhere)."""
+    keep = chosen[edges[:, 0]] & chosen[edges[:, 1]]
+    pieces = trimesh.graph.connected_component_labels(edges[keep], node_count=len(labels))
+    return np.where(chosen, pieces, -1)
+
+
+def _next_class(probabilities, points, excluded) -> np.ndarray:
+    scores = probabilities[points].copy()
+    scores[:, excluded] = -1
+    return scores.argmax(1).astype(np.uint8)
+
+
+def agreeing_labels(labels, probabilities, edges, parts) -> tuple:
+    """Labels made to agree with the garment models (module docstring), and notes on what changed."""
+    out = labels.copy()
+    notes = []
+    lower = np.isin(out, [LABELS["pants"], LABELS["skirt"]])
+    if lower.any():
+        chosen = "pants" if probabilities[lower, LABELS["pants"]].sum() >= probabilities[lower, LABELS["skirt"]].sum() \
+            else "skirt"
+        out[lower] = LABELS[chosen]
+    shoes = out == LABELS["shoes"]
+    off_feet = shoes & ~np.isin(parts, [PART_INDEX[p] for p in SHOE_PARTS])
+    out[off_feet] = _next_class(probabilities, off_feet, [LABELS["shoes"]])
+    hair = out == LABELS["hair"]
+    if hair.any():
+        pieces = _pieces(out, edges, hair)
+        on_head = np.unique(pieces[hair & (parts == PART_INDEX["head"])])
+        loose = hair & ~np.isin(pieces, on_head)
+        if loose.any():
+            out[loose] = _next_class(probabilities, loose, [LABELS["hair"]])
+            notes.append(f"{int(loose.sum())} hair-like points that do not reach the scalp taken as the next class")
+    for name, label in LABELS.items():
+        if name == "skin" or not np.any(out == label):
+            continue
+        pieces = _pieces(out, edges, out == label)
+        sizes = np.bincount(pieces[pieces >= 0])
+        small = (out == label) & (sizes[np.maximum(pieces, 0)] < MIN_PIECE)
+        out[small] = _next_class(probabilities, small, [label])
+    return out, notes
+
+
+def segment_scan_points(body, state, points, normals, colours=None, segmenter: Segmenter | None = None,
+                        seed: int = 0) -> tuple:
+    """(labels (N,) uint8, notes) of scan points (N, 3) with unit normals (N, 3), canonical frame, around the
+    fitted body `state`; colours (N, 3) uint8 or None. At most SEGMENT_POINTS of them are labelled by the
+    network (a seeded subset), the rest by their nearest labelled point."""
+    subset = np.arange(len(points))
+    if len(points) > SEGMENT_POINTS:
+        subset = np.sort(np.random.default_rng(seed).choice(len(points), SEGMENT_POINTS, replace=False))
+    features = scan_features(body, state, points[subset], normals[subset],
+                             None if colours is None else colours[subset])
+    labels, _, notes = segment_points(features, segmenter)
+    if len(subset) < len(points):
+        labels = labels[cKDTree(points[subset]).query(points, workers=-1)[1]]
+    return labels, notes
+
+
+def segment_points(features: ScanFeatures, segmenter: Segmenter | None = None, colour: bool = True) -> tuple:
+    """(labels (N,) uint8, probabilities (N, C), notes) for the points whose features these are."""
+    segmenter = segmenter or load_segmenter()
+    probabilities = segmenter.probabilities(features, colour)
+    edges = graph_edges(features.neighbours)
+    labels = smoothed_labels(probabilities, edges)
+    labels, notes = agreeing_labels(labels, probabilities, edges, features.parts)
+    return labels, probabilities, notes
