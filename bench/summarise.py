@@ -156,6 +156,11 @@ def segment_section(segment) -> list:
                  f"{s['colourless']['scans_with_extra_garment']} | ≤ 1 in 20 |")
     lines.append(f"| segment stages' seconds in a fit (median) | {s['colour']['segment_seconds_median']:.1f} s | "
                  f"{s['colourless']['segment_seconds_median']:.1f} s | ≤ {targets['segment_seconds']:.0f} s |")
+    rules = s.get("colourless-rules")
+    if rules:
+        lines += ["", f"The rules (`method = \"rules\"`) on the same scans without colour: vertex accuracy median "
+                  f"{rules['accuracy_median']:.1%}, worst {rules['accuracy_worst']:.1%}; a garment the scan does not "
+                  f"wear on {rules['scans_with_extra_garment']} scans."]
     lines += ["", "Scan → garment error per class, median mm: labelled fit / unlabelled with colour / without; "
               f"in brackets the scans within {targets['error_ratio']}× (or +{targets['error_margin_mm']:.0f} mm) "
               "of the labelled fit.", "", "| class | labelled | unlabelled, colour | unlabelled, no colour |",
