@@ -328,18 +328,11 @@ def main():
     for photos in (load("photos"), load("photos_truth_masks")):
         if photos:
             lines += photos_section(photos)
-    avatar = load("avatar")
-    if avatar:
-        lines += avatar_section(avatar)
-    decoder = load("decoder")
-    if decoder:
-        lines += decoder_section(decoder)
-    batch = load("batch")
-    if batch:
-        lines += batch_section(batch)
-    segment = load("segment")
-    if segment:
-        lines += segment_section(segment)
+    for name, section in (("avatar", avatar_section), ("decoder", decoder_section), ("batch", batch_section),
+                          ("segment", segment_section)):
+        result = load(name)
+        if result:
+            lines += section(result)
     sizer = load(os.path.join("sizer-like", "report"))
     if sizer:
         lines += ["## Sizer-style benchmark (`smplicit-fit bench`)", "",

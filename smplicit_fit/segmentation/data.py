@@ -64,9 +64,9 @@ def scan_options(data: SegmentData, rng: np.random.Generator) -> wardrobe_scans.
         two_layers_probability=data.two_layers_probability, skirt_probability=data.skirt_probability)
 
 
-def body_stages(recipe_name: str):
+def body_stages(recipe):
     """(stages before the recipe's first segment stage, the body stage after it)."""
-    stages = load_recipe(recipe_name).stages
+    stages = recipe.stages
     first = next(k for k, stage in enumerate(stages) if stage.kind == "segment")
     after = next(stage for stage in stages[first:] if stage.kind == "body")
     return stages[:first], after
@@ -75,8 +75,8 @@ def body_stages(recipe_name: str):
 def fitted_example(body, scan, recipe_name: str, seed: int):
     """(first features, second features, true labels (N,)) of a read scan with labels: its body fitted
     unlabelled by the recipe's first body stages, then under its true labels by the next body stage."""
-    before, after = body_stages(recipe_name)
     recipe = load_recipe(recipe_name)
+    before, after = body_stages(recipe)
     fit = start_run(dataclasses.replace(scan, labels=None), recipe, seed, body, garments=[])
     for stage in before:
         fit = RUNNERS[stage.kind](fit, stage)

@@ -116,6 +116,18 @@ def colour_columns(count: int) -> np.ndarray:
     return np.concatenate([np.arange(COLOUR_START, count) + k * count for k in range(copies)] + summary)
 
 
+def without_colour(inputs: torch.Tensor, rows=None) -> torch.Tensor:
+    """Network inputs (N, D) as a scan without colours gives them (zeros in every colour block), for all rows
+    or the chosen ones (a bool mask (N,))."""
+    columns = colour_columns(len(FEATURE_NAMES))
+    out = inputs.clone()
+    if rows is None:
+        out[:, columns] = 0
+    else:
+        out[np.ix_(rows.numpy(), columns)] = 0
+    return out
+
+
 def _flatness(points, neighbours) -> np.ndarray:
     """Smallest over summed eigenvalue (N,) of each neighbourhood's covariance: 0 flat, 1/3 a ball."""
     around = points[neighbours] - points[:, None]

@@ -20,7 +20,7 @@ from scipy.spatial import cKDTree
 from ..body import PART_INDEX
 from ..errors import InputError
 from ..garment_classes import LABELS
-from .features import FEATURE_NAMES, ScanFeatures, colour_columns, network_input, scan_features
+from .features import FEATURE_NAMES, ScanFeatures, network_input, scan_features, without_colour
 from .network import SegmentNet
 
 WEIGHTS = os.path.join(os.path.dirname(__file__), "weights", "segment.pt")
@@ -42,11 +42,11 @@ class Segmenter:
 
     def probabilities(self, features: ScanFeatures, colour: bool = True) -> np.ndarray:
         """Class probabilities (N, CLASS_COUNT) of the points; colour=False scores them as if colourless."""
-        inputs = network_input(features.values, features.neighbours)
+        inputs = torch.as_tensor(network_input(features.values, features.neighbours))
         if not colour:
-            inputs[:, colour_columns(features.values.shape[1])] = 0
+            inputs = without_colour(inputs)
         with torch.no_grad():
-            return torch.softmax(self.net(torch.as_tensor(inputs)), 1).numpy()
+            return torch.softmax(self.net(inputs), 1).numpy()
 
 
 _LOADED = {}

@@ -18,7 +18,7 @@ from ..determinism import deterministic_kernels
 from ..errors import InputError
 from ..garment_classes import IGNORE_LABEL
 from .data import SegmentData, read_example
-from .features import COLOUR_START, CONTEXT_STEPS, FEATURE_NAMES, colour_columns, network_input
+from .features import COLOUR_START, CONTEXT_STEPS, FEATURE_NAMES, network_input, without_colour
 from .network import SegmentNet
 
 
@@ -44,19 +44,7 @@ class SegmentRecipe:
     train: SegmentTrain = field(default_factory=SegmentTrain)
 
 
-COLOUR = colour_columns(len(FEATURE_NAMES))
 FLAGS = COLOUR_START + len(FEATURE_NAMES) * np.arange(1 + len(CONTEXT_STEPS))  # each copy's has_colour
-
-
-def without_colour(inputs: torch.Tensor, rows=None) -> torch.Tensor:
-    """The network inputs as a scan without colours gives them (zeros in every colour block), for all rows or
-    the chosen ones (a bool mask)."""
-    out = inputs.clone()
-    if rows is None:
-        out[:, COLOUR] = 0
-    else:
-        out[np.ix_(rows.numpy(), COLOUR)] = 0
-    return out
 
 
 def _pool(folder, indices, per_scan, rng) -> tuple:
