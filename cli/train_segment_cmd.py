@@ -7,6 +7,7 @@ from dataclasses import asdict
 
 import torch
 
+from smplicit_fit.batch.ledger import write_atomically
 from smplicit_fit.body import load_body_model
 from smplicit_fit.config import load_toml
 from smplicit_fit.errors import InputError
@@ -28,9 +29,7 @@ def _data_folder(recipe: SegmentRecipe, folder: str, jobs: int, progress: Progre
         if {**made, "scans": recipe.data.scans} != wanted:
             raise InputError(f"{folder} was made with other data settings; pass --force to remake it")
     os.makedirs(folder, exist_ok=True)
-    with open(stamp + ".part", "w") as handle:
-        json.dump(wanted, handle, indent=2)
-    os.replace(stamp + ".part", stamp)
+    write_atomically(stamp, json.dumps(wanted, indent=2))
     with progress.bar(recipe.data.scans, "segmentation examples (scan, body fit, features)", unit="scan") as bar:
         make_examples(recipe.data, folder, recipe.body, jobs, on_progress=bar.update)
 
