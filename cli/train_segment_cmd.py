@@ -18,17 +18,19 @@ from .progress import Progress
 
 
 def _data_folder(recipe: SegmentRecipe, folder: str, jobs: int, progress: Progress) -> None:
-    """The recipe's examples in folder, made where missing; a folder made with other settings is refused."""
+    """The recipe's examples in folder, made where missing; a folder made with other settings is refused.
+    The scan count may differ: example k depends on the seed and k alone, so more scans extend a folder."""
     wanted = {"body": recipe.body, **asdict(recipe.data)}
     stamp = os.path.join(folder, "made-with.json")
     if os.path.isfile(stamp):
         with open(stamp) as handle:
-            if json.load(handle) != wanted:
-                raise InputError(f"{folder} was made with other data settings; pass --force to remake it")
-    else:
-        os.makedirs(folder, exist_ok=True)
-        with open(stamp, "w") as handle:
-            json.dump(wanted, handle, indent=2)
+            made = json.load(handle)
+        if {**made, "scans": recipe.data.scans} != wanted:
+            raise InputError(f"{folder} was made with other data settings; pass --force to remake it")
+    os.makedirs(folder, exist_ok=True)
+    with open(stamp + ".part", "w") as handle:
+        json.dump(wanted, handle, indent=2)
+    os.replace(stamp + ".part", stamp)
     with progress.bar(recipe.data.scans, "segmentation examples (scan, body fit, features)", unit="scan") as bar:
         make_examples(recipe.data, folder, recipe.body, jobs, on_progress=bar.update)
 

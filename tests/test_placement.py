@@ -10,7 +10,7 @@ from scipy.spatial.transform import Rotation
 from smplicit_fit.body import JOINT_INDEX
 from smplicit_fit.fitting.global_init import global_fit, held_out_arms
 from smplicit_fit.fitting.inputs import without_support
-from smplicit_fit.fitting.support import support_top
+from smplicit_fit.fitting.support import SLICE, _area, support_top
 from smplicit_fit.fitting.target import ScanTarget
 from smplicit_fit.scans import read_scan
 
@@ -22,15 +22,16 @@ def example():
     return read_scan(EXAMPLE)
 
 
-def _slab(points: np.ndarray, height: float, rng) -> np.ndarray:
-    """Surface points of a 0.8 m x 0.8 m block of `height` under the scan's feet, its top where the soles are."""
+def _slab(points: np.ndarray, height: float, rng, half: float = 0.4) -> np.ndarray:
+    """Surface points of a (2 half) x (2 half) m block of `height` under the scan's feet, its top where the
+    soles are."""
     floor = points[:, 1].min()
     centre = np.median(points[:, [0, 2]], axis=0)
-    top = rng.uniform(-0.4, 0.4, (4000, 2)) + centre
-    sides = rng.uniform(-0.4, 0.4, (3000, 2)) + centre
+    top = rng.uniform(-half, half, (4000, 2)) + centre
+    sides = rng.uniform(-half, half, (3000, 2)) + centre
     side = rng.integers(0, 4, 3000)
-    sides[side == 0, 0], sides[side == 1, 0] = centre[0] - 0.4, centre[0] + 0.4
-    sides[side == 2, 1], sides[side == 3, 1] = centre[1] - 0.4, centre[1] + 0.4
+    sides[side == 0, 0], sides[side == 1, 0] = centre[0] - half, centre[0] + half
+    sides[side == 2, 1], sides[side == 3, 1] = centre[1] - half, centre[1] + half
     return np.concatenate([
         np.column_stack([top[:, 0], np.full(4000, floor), top[:, 1]]),
         np.column_stack([sides[:, 0], floor - rng.uniform(0, height, 3000), sides[:, 1]]),
@@ -48,6 +49,18 @@ def test_a_pedestal_is_found_at_its_top(example, height):
     points = np.concatenate([example.points, _slab(example.points, height, rng)])
     top = support_top(points)
     assert top is not None and -0.001 <= top - floor <= 0.011  # the cut above it keeps the soles
+
+
+def test_a_pedestal_a_little_wider_than_the_legs_is_found(example):
+    """A plinth 5 times the area of the narrowest leg cross-section just above it (feet set wide on a
+    small block, as wardrobe scans and booth floors give): still a support."""
+    rng = np.random.default_rng(5)
+    floor = example.points[:, 1].min()
+    narrowest = min(_area(example.points, floor + k * SLICE, floor + (k + 1) * SLICE) for k in range(4))
+    half = 0.5 * np.sqrt(5.0 * narrowest)
+    points = np.concatenate([example.points, _slab(example.points, 0.2, rng, half)])
+    top = support_top(points)
+    assert top is not None and -0.001 <= top - floor <= 0.011
 
 
 def test_pedestal_points_are_left_out_and_reported(example):

@@ -244,7 +244,7 @@ def test_a_bare_body_gets_no_garment(anny_body):
 
 def test_the_shipped_network_records_its_training():
     record = predict.load_segmenter().record
-    assert record["features"] == list(features.FEATURE_NAMES)
+    assert record["features"] == list(features.FEATURE_NAMES) and record["inputs"] == features.input_width()
     assert record["recipe"]["data"]["seed"] == 301 and record["log"]
 
 

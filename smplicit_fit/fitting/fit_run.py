@@ -47,6 +47,7 @@ class FitRun:
     notes: list = field(default_factory=list)
     segment_notes: list = field(default_factory=list)  # the latest segmentation's notes (also in `notes`)
     segmented_by: str = ""  # the latest segment stage's method: "model" or "rules" ("" before one, or labelled)
+    segment_graph: object = None  # segmentation.predict.ScanGraph of the target: made once, for every segment stage
     reports: list = field(default_factory=list)
     started: float = field(default_factory=time.perf_counter)
 

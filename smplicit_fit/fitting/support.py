@@ -7,7 +7,9 @@ a support is a slab several times wider than what stands on it."""
 import numpy as np
 
 SLICE = 0.04  # metres: height of each cross-section
-WIDER = 6.0  # a support's cross-section is at least this many times the area of what stands on it
+WIDER = 4.0  # a support's cross-section is at least this many times the area of what stands on it
+# (6 missed 5 of 46 wardrobe pedestals, feet set wide on a block 0.66 m across; 4 misses 1 and finds no support
+# under 90 scans without one; 3 finds 12 there)
 NARROWER = 2.0  # and at least this many times that of every cross-section just above it
 MAX_SUPPORT = 0.6  # metres: supports taller than this are not looked for
 ABOVE = 0.12  # metres of narrow cross-sections above the drop that confirm legs stand there

@@ -36,7 +36,7 @@ from .features import scan_features
 class SegmentData:
     """How the training scans are made (every option drawn per scan from the seed)."""
 
-    scans: int = 160
+    scans: int = 400
     seed: int = 301  # benchmarks hold out other seeds
     vertices: int = 30000
     poisson_depth: int = 8

@@ -45,7 +45,6 @@ FEATURE_NAMES = (
        "brightness_vs_skin", "chroma_vs_skin_smooth", "brightness_vs_skin_smooth"]
 )
 COLOUR_START = FEATURE_NAMES.index("has_colour")  # the colour block: FEATURE_NAMES[COLOUR_START:]
-SUMMARY_COLUMNS = ("offset", "offset_spread8", "chroma_vs_skin", "brightness_vs_skin")
 
 
 @dataclass
@@ -89,31 +88,23 @@ def _smoothed(averaging, values: np.ndarray, steps) -> list:
 
 
 def network_input(values: np.ndarray, neighbours: np.ndarray) -> np.ndarray:
-    """(N, F * (1 + len(CONTEXT_STEPS)) + the outfit's summary) float32: the features, each diffusion of them,
-    and `outfit_summary`."""
+    """(N, F * (1 + len(CONTEXT_STEPS))) float32: the features and each diffusion of them. Nothing of the whole
+    scan at once: a per-part summary of the outfit, given to every point, let the network tell its training
+    scans apart and learn them by heart (held-out accuracy rose without it, the worst scan most)."""
     averaging = _averaging(neighbours).astype(np.float32)
     values = np.asarray(values, np.float32)
-    summary = np.broadcast_to(outfit_summary(values), (len(values), len(SUMMARY_COLUMNS) * len(PART_GROUPS)))
-    return np.concatenate([values] + _smoothed(averaging, values, CONTEXT_STEPS) + [summary], 1)
+    return np.concatenate([values] + _smoothed(averaging, values, CONTEXT_STEPS), 1)
 
 
-def outfit_summary(values: np.ndarray) -> np.ndarray:
-    """(len(SUMMARY_COLUMNS) * len(PART_GROUPS),) the mean of SUMMARY_COLUMNS over each body part's points:
-    what the whole scan looks like (which parts stand off the body, which have the skin's colour), for every
-    point to see."""
-    groups = values[:, FEATURE_NAMES.index("part_torso"):FEATURE_NAMES.index("part_torso") + len(PART_GROUPS)]
-    chosen = values[:, [FEATURE_NAMES.index(name) for name in SUMMARY_COLUMNS]]
-    counts = groups.sum(0)
-    means = (groups.T @ chosen) / np.maximum(counts, 1)[:, None]  # (groups, columns)
-    return means.T.ravel().astype(np.float32)
+def input_width() -> int:
+    """Columns of `network_input`: what a network file must have been trained on."""
+    return len(FEATURE_NAMES) * (1 + len(CONTEXT_STEPS))
 
 
 def colour_columns(count: int) -> np.ndarray:
     """Which of network_input's columns (of scans with `count` features) belong to a colour block."""
     copies = 1 + len(CONTEXT_STEPS)
-    summary = [copies * count + k * len(PART_GROUPS) + np.arange(len(PART_GROUPS))
-               for k, name in enumerate(SUMMARY_COLUMNS) if FEATURE_NAMES.index(name) >= COLOUR_START]
-    return np.concatenate([np.arange(COLOUR_START, count) + k * count for k in range(copies)] + summary)
+    return np.concatenate([np.arange(COLOUR_START, count) + k * count for k in range(copies)])
 
 
 def without_colour(inputs: torch.Tensor, rows=None) -> torch.Tensor:
@@ -154,15 +145,15 @@ def body_geometry(body, state):
 
 
 def scan_features(body, state, points: np.ndarray, normals: np.ndarray, colours=None,
-                  workers: int = -1) -> ScanFeatures:
+                  workers: int = -1, neighbours: np.ndarray | None = None) -> ScanFeatures:
     """Features of scan points (N, 3) with unit normals (N, 3), canonical frame, under the body `state`
-    fitted inside them; colours (N, 3) uint8 or None."""
+    fitted inside them; colours (N, 3) uint8 or None; neighbours: their `neighbour_graph`, where known."""
     vertices, body_normals, rest = body_geometry(body, state)
     distance, nearest = cKDTree(vertices).query(points, workers=workers)
     offset = np.clip(((points - vertices[nearest]) * body_normals[nearest]).sum(1), -OFFSET_CLIP, OFFSET_CLIP)
     parts = body.part_labels[nearest]
     groups = PART_GROUP[parts]
-    neighbours = neighbour_graph(points, workers)
+    neighbours = neighbour_graph(points, workers) if neighbours is None else neighbours
     averaging = _averaging(neighbours)
     smooth = _smoothed(averaging, np.stack([offset, offset**2], 1), SMOOTHING_STEPS)
     columns = [offset, np.minimum(distance, OFFSET_CLIP), (normals * body_normals[nearest]).sum(1), *rest[nearest].T]

@@ -24,15 +24,15 @@ from .network import SegmentNet
 
 @dataclass
 class SegmentTrain:
-    iterations: int = 4000
+    iterations: int = 6000
     batch: int = 4096
-    points_per_scan: int = 6000  # of each of a training scan's two body fits
+    points_per_scan: int = 4000  # of each of a training scan's two body fits
     lr: float = 0.002
     lr_final_fraction: float = 0.05
-    width: int = 128
+    width: int = 256
     layers: int = 3
     colour_dropout: float = 0.4  # share of rows seen without their colours
-    held_out: int = 10  # the data's last scans, scored and never trained on
+    held_out: int = 20  # the data's last scans, scored and never trained on
     evaluate_every: int = 1000
     threads: int = 2
 

@@ -1,6 +1,7 @@
 """Sample files: numpy archives written byte-for-byte reproducibly (fixed zip timestamps, sorted keys)."""
 import io
 import json
+import os
 import zipfile
 
 import numpy as np
@@ -9,8 +10,10 @@ FIXED_TIME = (1980, 1, 1, 0, 0, 0)
 
 
 def write_npz(path, arrays: dict) -> None:
-    """Like np.savez_compressed, but the same arrays always give the same bytes."""
-    with zipfile.ZipFile(path, "w") as archive:
+    """Like np.savez_compressed, but the same arrays always give the same bytes; written whole or not at all
+    (a stopped run that resumes takes a file that exists as done)."""
+    partial = f"{path}.part"
+    with zipfile.ZipFile(partial, "w") as archive:
         for key in sorted(arrays):
             buffer = io.BytesIO()
             np.lib.format.write_array(buffer, np.asanyarray(arrays[key]), allow_pickle=False)
@@ -18,6 +21,7 @@ def write_npz(path, arrays: dict) -> None:
             info.compress_type = zipfile.ZIP_DEFLATED
             info.external_attr = 0o644 << 16
             archive.writestr(info, buffer.getvalue(), compresslevel=6)
+    os.replace(partial, path)
 
 
 def text_array(value) -> np.ndarray:

@@ -7,7 +7,7 @@ import time
 import numpy as np
 
 from ...garment_classes import LABELS
-from ...segmentation.predict import WEIGHTS, load_segmenter, segment_scan_points
+from ...segmentation.predict import WEIGHTS, ScanGraph, load_segmenter, segment_scan_points
 from .. import segment
 from ..fit_run import FitRun, label_shares
 from ..recipe import SegmentStage
@@ -36,8 +36,10 @@ def run(fit: FitRun, stage: SegmentStage) -> FitRun:
 def _by_model(fit: FitRun, stage: SegmentStage, colours):
     """The network's labels for the target's points, and notes."""
     segmenter = load_segmenter(stage.network or WEIGHTS)
+    if fit.segment_graph is None or fit.segment_graph.points is not fit.target.points:
+        fit.segment_graph = ScanGraph.of(fit.target.points, fit.seed)
     labels, notes = segment_scan_points(fit.body, fit.params, fit.target.points, fit.target.normals, colours,
-                                        segmenter, seed=fit.seed)
+                                        segmenter, seed=fit.seed, graph=fit.segment_graph)
     colour_note = "with" if colours is not None else "without"
     return labels, [f"the scan has no labels: segmented it with the segmentation network, {colour_note} colour "
                     "(labels.npy)"] + notes
