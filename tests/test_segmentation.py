@@ -104,6 +104,78 @@ def test_one_lower_garment_and_hair_that_starts_on_the_scalp():
     assert np.all(out[150:200] == LABELS["upper"]) and notes
 
 
+def test_no_lower_garment_on_the_feet():
+    """A skirt (points 0-199) and a shoe whose top the network gave the skirt (200-259 of 200-299): the piece
+    on the foot takes its next class; the skirt's own hem on the foot (198, 199) stays."""
+    n = 300
+    parts = np.full(n, PART_INDEX["upperleg_l"])
+    parts[198:] = PART_INDEX["foot_l"]
+    labels = np.full(n, LABELS["skirt"], np.uint8)
+    labels[260:] = LABELS["shoes"]
+    probabilities = np.full((n, 6), 0.01)
+    probabilities[np.arange(n), labels] = 0.8
+    probabilities[200:260, LABELS["shoes"]] = 0.15  # the stray piece's next class
+    neighbours = _chain(n)
+    neighbours[199, 1], neighbours[200, 0] = 199, 200  # the shoe top is not joined to the skirt
+    out, notes = predict.agreeing_labels(labels, probabilities, predict.graph_edges(neighbours), parts)
+    assert np.all(out[:200] == LABELS["skirt"])
+    assert np.all(out[200:] == LABELS["shoes"]) and notes
+
+
+class _FixedScores:
+    """A segmenter whose network gives these probabilities, whatever the features."""
+
+    def __init__(self, probabilities):
+        self.fixed = probabilities
+
+    def probabilities(self, features, colour=True):
+        return self.fixed
+
+
+def test_a_waistband_under_a_hem_goes_with_its_garment_s_colour():
+    """A grey top (points 0-299) over green shorts (300-599), where the network leans to the top down to point
+    379: the shorts' colour model, made from the points it is sure of, takes the green band back."""
+    n = 600
+    probabilities = np.full((n, 6), 0.01)
+    probabilities[:380, LABELS["upper"]], probabilities[:380, LABELS["pants"]] = 0.7, 0.25
+    probabilities[380:, LABELS["pants"]] = 0.95
+    values = np.zeros((n, len(features.FEATURE_NAMES)), np.float32)
+    values[:, features.COLOUR_START] = 1.0
+    rgb = features.COLOUR_START + 1
+    values[:300, rgb:rgb + 3] = [0.6, 0.6, 0.62]
+    values[300:, rgb:rgb + 3] = [0.1, 0.35, 0.12]
+    values[:, rgb:rgb + 3] += np.random.default_rng(4).normal(0, 0.02, (n, 3))  # shading
+    scan = features.ScanFeatures(values, _chain(n), np.full(n, PART_INDEX["torso"]))
+    labels, _, _ = predict.segment_points(scan, _FixedScores(probabilities))
+    assert np.all(labels[:300] == LABELS["upper"]) and np.all(labels[300:] == LABELS["pants"])
+    values[:, features.COLOUR_START:] = 0.0  # the same scan without colours: the network's border stays
+    plain, _, _ = predict.segment_points(scan, _FixedScores(probabilities))
+    assert np.all(plain[:380] == LABELS["upper"]) and np.all(plain[380:] == LABELS["pants"])
+
+
+class _ColourFooledNet(torch.nn.Module):
+    """Scores skin where a point has a colour (its has_colour input is 1), else the upper garment, a little
+    less surely: a network that reads a top of the skin's colour as skin."""
+
+    def forward(self, inputs):
+        logits = torch.zeros(len(inputs), 6)
+        logits[:, LABELS["skin"]] = 3.0 * inputs[:, features.COLOUR_START]
+        logits[:, LABELS["upper"]] = 2.0
+        return logits
+
+
+def test_the_colourless_scores_outweigh_the_coloured_ones():
+    n = 50
+    values = np.zeros((n, len(features.FEATURE_NAMES)), np.float32)
+    values[:, features.COLOUR_START:features.COLOUR_START + 4] = [1.0, 0.6, 0.45, 0.35]
+    scan = features.ScanFeatures(values, _chain(n), np.full(n, PART_INDEX["torso"]))
+    segmenter = predict.Segmenter(_ColourFooledNet(), {})
+    blended = segmenter.probabilities(scan)
+    assert np.all(blended.argmax(1) == LABELS["upper"])
+    assert np.allclose(blended.sum(1), 1.0)
+    assert blended[0, LABELS["skin"]] > segmenter.probabilities(scan, colour=False)[0, LABELS["skin"]]  # blended
+
+
 def test_shoes_only_on_the_feet():
     parts = np.array([PART_INDEX["foot_l"]] * 100 + [PART_INDEX["hand_l"]] * 100)
     labels = np.full(200, LABELS["shoes"], np.uint8)

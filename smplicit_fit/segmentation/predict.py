@@ -3,10 +3,15 @@ and made to agree with the garment models.
 
 The network's class probabilities are the data term of a graph cut over the neighbour graph (alpha
 expansion, `gco`): a label changes along as short a border as the scores allow, so no speckle of one class
-lies inside another. Then the labels are made to agree with what the garment models are: one lower garment
-(every pants or skirt point takes the one of the two with more probability over them), hair that starts on
-the scalp (a piece of hair that does not reach the head takes its next class), shoes only on the feet and
-ankles, and no garment piece too small to be one.
+lies inside another. Where the scan has colours, the network scores it with and without them, blended (a
+network given colours reads a top of the skin's colour as skin). Each class found then gets a colour model
+made on the scan itself (a smoothed CIELAB histogram of the points it surely holds, as in GrabCut), and the
+cut runs again with the probabilities weighted by how well each point's colour fits each class. The network
+sees a few centimetres; the colour models see the whole scan, so a waistband under a top's hem goes with the
+rest of its garment's colour. Then the labels are made to agree with what the garment models are: one lower
+garment (every pants or skirt point takes the one of the two with more probability over them) and none of
+it on the feet, hair that starts on the scalp (a piece of hair that does not reach the head takes its next
+class), shoes only on the feet and ankles, and no garment piece too small to be one.
 """
 import os
 from dataclasses import dataclass
@@ -15,12 +20,15 @@ import gco
 import numpy as np
 import torch
 import trimesh
+from scipy.ndimage import gaussian_filter
 from scipy.spatial import cKDTree
+from skimage.color import rgb2lab
 
 from ..body import PART_INDEX
 from ..errors import InputError
 from ..garment_classes import LABELS
 from .features import (
+    COLOUR_START,
     FEATURE_NAMES,
     ScanFeatures,
     input_width,
@@ -34,11 +42,31 @@ from .network import SegmentNet
 WEIGHTS = os.path.join(os.path.dirname(__file__), "weights", "segment.pt")
 SMOOTHNESS = 0.6  # graph-cut cost of one neighbour pair with different labels, in units of -log(probability)
 SHOE_PARTS = ("foot_l", "foot_r", "lowerleg_l", "lowerleg_r")
+# A piece of the lower garment lying mostly on these is not one: trousers and skirts end above the feet
+# (a bench scan's shoe tops, labelled skirt, pulled its fitted skirt down to the feet: 26 mm off the scan).
+FOOT_PARTS = ("foot_l", "foot_r")
 MIN_PIECE = 60  # points: a garment piece smaller than this takes its next class
 # Points the network labels on one scan: its neighbourhoods were learnt on wardrobe scans of about this many
 # vertices, so a denser scan is labelled on a random subset of this size (each other point then takes its
 # nearest labelled point's label): the neighbour graph spans the same centimetres on any scan.
 SEGMENT_POINTS = 30000
+# Colour, measured on the 20 held-out training scans (their first and second body fits' features) and on the
+# 8 scans of bench_segment (the fit's last segment stage), as median / worst vertex accuracy:
+# - the per-scan colour models at weight 1, 2, 4 and 8 over the network given colours took the held-out second
+#   fits from 97.3 / 88.3 % to 98.3, 98.9, 99.6 and 99.6 % (worst 89.4, 91.5, 91.5, 90.5 %); no scan got worse;
+# - the network given colours reads a tight top of the skin's colour as skin, which colour models cannot
+#   undo (bench scan_002: 74.8 %); scored colourless, it finds the top (89.7 %) but loses 3 to 4 points on two
+#   other bench scans. Blending the two, coloured ** s * colourless ** (1 - s), at s = 1, 0.5, 0.25, 0:
+#   bench 97.5 / 74.8, 97.6 / 79.5, 97.4 / 82.7, 96.0 / 89.7 %; held-out first fits 99.2 / 87.7,
+#   99.5 / 90.6, 99.5 / 90.9, 99.7 / 90.0 %; second fits 99.5 / 91.5, 99.8 / 92.7, 99.8 / 93.5,
+#   99.9 / 94.1 %. s = 0.25 has the best mean on the bench scans and gives up little elsewhere.
+NETWORK_COLOUR_SHARE = 0.25  # s above: the coloured network's share of the blend
+COLOUR_WEIGHT = 4.0  # exponent of a point's colour posterior against the network's probabilities
+COLOUR_BINS = (10, 16, 16)  # CIELAB histogram bins: L* over 0..100, a* and b* over -60..60
+COLOUR_RANGE = (np.array([0.0, -60.0, -60.0]), np.array([100.0, 60.0, 60.0]))
+COLOUR_BLUR = 1.0  # histogram smoothing, in bins: shading and prints spread a garment's colours
+CONFIDENT = 0.8  # a class's colour model is made from the points the cut gave it with at least this probability
+MIN_MODEL_POINTS = 200  # a class found on fewer points gets no colour model (its points' colour term is flat)
 
 
 @dataclass
@@ -49,12 +77,16 @@ class Segmenter:
     record: dict
 
     def probabilities(self, features: ScanFeatures, colour: bool = True) -> np.ndarray:
-        """Class probabilities (N, CLASS_COUNT) of the points; colour=False scores them as if colourless."""
+        """Class probabilities (N, CLASS_COUNT) of the points: where they have colours (and colour=True), the
+        network's scores with and without them blended (NETWORK_COLOUR_SHARE), else as if colourless."""
         inputs = torch.as_tensor(network_input(features.values, features.neighbours))
-        if not colour:
-            inputs = without_colour(inputs)
         with torch.no_grad():
-            return torch.softmax(self.net(inputs), 1).numpy()
+            plain = torch.softmax(self.net(without_colour(inputs)), 1).double()
+            if not (colour and features.values[:, COLOUR_START].all()):
+                return plain.numpy()
+            coloured = torch.softmax(self.net(inputs), 1).double()
+        blend = coloured ** NETWORK_COLOUR_SHARE * plain ** (1 - NETWORK_COLOUR_SHARE)
+        return (blend / blend.sum(1, keepdim=True)).numpy()
 
 
 _LOADED = {}
@@ -118,6 +150,26 @@ def smoothed_labels(probabilities: np.ndarray, edges: np.ndarray, smoothness: fl
                                  init_labels=probabilities.argmax(1).astype(np.int32)).astype(np.uint8)
 
 
+def colour_posterior(colours: np.ndarray, labels: np.ndarray, probabilities: np.ndarray) -> np.ndarray:
+    """(N, C) how well each point's colour fits each class, summing to 1 over the classes: each class's
+    colour histogram, made from the points (N,) `labels` gives it with a network probability of at least
+    CONFIDENT, read at the point's colour (N, 3) in 0..1 sRGB. A class without a model reads a flat histogram,
+    so it neither gains nor loses points by colour."""
+    lab = rgb2lab(np.clip(colours, 0.0, 1.0)[None])[0]
+    low, high = COLOUR_RANGE
+    bins = np.array(COLOUR_BINS)
+    cells = np.ravel_multi_index(np.clip(((lab - low) / (high - low) * bins).astype(int), 0, bins - 1).T, bins)
+    likelihood = np.full(probabilities.shape, 1.0 / bins.prod())
+    for label in range(probabilities.shape[1]):
+        sure = (labels == label) & (probabilities[:, label] >= CONFIDENT)
+        if sure.sum() < MIN_MODEL_POINTS:
+            continue
+        counts = np.bincount(cells[sure], minlength=bins.prod()).reshape(COLOUR_BINS).astype(np.float64)
+        histogram = gaussian_filter(counts, COLOUR_BLUR) + 1e-3 * sure.sum() / bins.prod()  # no colour is impossible
+        likelihood[:, label] = (histogram / histogram.sum()).ravel()[cells]
+    return likelihood / likelihood.sum(1, keepdims=True)
+
+
 def _pieces(labels, edges, chosen) -> np.ndarray:
     """Connected piece index (N,) of the chosen points over the graph's edges (-1 elsewhere)."""
     keep = chosen[edges[:, 0]] & chosen[edges[:, 1]]
@@ -140,6 +192,14 @@ def agreeing_labels(labels, probabilities, edges, parts) -> tuple:
         chosen = "pants" if probabilities[lower, LABELS["pants"]].sum() >= probabilities[lower, LABELS["skirt"]].sum() \
             else "skirt"
         out[lower] = LABELS[chosen]
+        pieces = _pieces(out, edges, lower)
+        feet = np.isin(parts, [PART_INDEX[p] for p in FOOT_PARTS])
+        count = len(out)
+        on_feet = np.bincount(pieces[lower & feet], minlength=count) > 0.5 * np.bincount(pieces[lower], minlength=count)
+        stray = lower & on_feet[np.maximum(pieces, 0)]
+        if stray.any():
+            out[stray] = _next_class(probabilities, stray, [LABELS["pants"], LABELS["skirt"]])
+            notes.append(f"{int(stray.sum())} lower-garment points on the feet taken as the next class")
     shoes = out == LABELS["shoes"]
     off_feet = shoes & ~np.isin(parts, [PART_INDEX[p] for p in SHOE_PARTS])
     out[off_feet] = _next_class(probabilities, off_feet, [LABELS["shoes"]])
@@ -179,10 +239,16 @@ def segment_scan_points(body, state, points, normals, colours=None, segmenter: S
 def segment_points(features: ScanFeatures, segmenter: Segmenter | None = None, colour: bool = True,
                    edges: np.ndarray | None = None) -> tuple:
     """(labels (N,) uint8, probabilities (N, C), notes) for the points whose features these are; edges: the
-    `graph_edges` of their neighbours, where known."""
+    `graph_edges` of their neighbours, where known. The probabilities are the network's, weighted by the colour
+    models where the points have colour (module docstring); colour=False leaves the colours out."""
     segmenter = segmenter or load_segmenter()
     probabilities = segmenter.probabilities(features, colour)
     edges = graph_edges(features.neighbours) if edges is None else edges
     labels = smoothed_labels(probabilities, edges)
+    if colour and features.values[:, COLOUR_START].all():  # every point has a colour
+        colours = features.values[:, COLOUR_START + 1:COLOUR_START + 4].astype(np.float64)
+        weighted = probabilities * colour_posterior(colours, labels, probabilities) ** COLOUR_WEIGHT
+        probabilities = weighted / weighted.sum(1, keepdims=True)
+        labels = smoothed_labels(probabilities, edges)
     labels, notes = agreeing_labels(labels, probabilities, edges, features.parts)
     return labels, probabilities, notes
