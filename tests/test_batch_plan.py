@@ -242,3 +242,41 @@ def test_a_body_model_the_local_workers_cannot_load_fails_each_input_with_its_re
     result = run_batch(inputs, settings, lambda s, work: LocalEngine(1, s, work))
     assert result.rows[0]["status"] == "failed"
     assert "not found: /no/such/model.pkl" in result.rows[0]["error"]
+
+
+class _RayRefusingFirst:
+    """Stands in for the `ray` module: its client refuses the first `refusals` connections as a busy head's
+    client server does ("Initialization failure from server")."""
+
+    def __init__(self, refusals):
+        self.refusals, self.tries, self.shutdowns = refusals, 0, 0
+
+    def init(self, address=None, **options):
+        self.tries += 1
+        if self.tries <= self.refusals:
+            raise ConnectionAbortedError("Initialization failure from server:\nspecific server did not start")
+
+    def shutdown(self):
+        self.shutdowns += 1
+
+    def remote(self, **options):
+        return lambda work: work
+
+    def cluster_resources(self):
+        return {"CPU": 2}
+
+
+def test_a_ray_head_that_refuses_the_first_connections_is_tried_again(tmp_path, monkeypatch):
+    from smplicit_fit.batch.engines import RayEngine
+
+    monkeypatch.setattr(RayEngine, "CONNECT_WAIT", 0.0)
+    settings = BatchSettings(out=str(tmp_path / "out"))
+    ray = _RayRefusingFirst(2)
+    monkeypatch.setitem(__import__("sys").modules, "ray", ray)
+    engine = RayEngine("ray://127.0.0.1:10001", settings, work=None)  # two refusals, then connected
+    assert ray.tries == 3 and "2 CPUs" in engine.describe
+    ray = _RayRefusingFirst(100)  # a head that never takes the client: one line, after a few tries
+    monkeypatch.setitem(__import__("sys").modules, "ray", ray)
+    with pytest.raises(InputError, match="cannot start or reach Ray .Initialization failure from server:.$"):
+        RayEngine("ray://127.0.0.1:10001", settings, work=None)
+    assert ray.tries == RayEngine.CONNECT_TRIES < 10 and ray.shutdowns == ray.tries

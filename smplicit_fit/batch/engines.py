@@ -6,6 +6,7 @@ import contextlib
 import multiprocessing
 import os
 import signal
+import time
 import uuid
 from concurrent.futures.process import BrokenProcessPool
 
@@ -172,6 +173,8 @@ class RayEngine:
 
     retries_lost = True
     MAX_RETRIES = 2
+    CONNECT_TRIES = 3
+    CONNECT_WAIT = 2.0  # seconds between two tries to connect
 
     def __init__(self, url: str | None, settings: BatchSettings, work, local_cpus: int | None = None):
         try:
@@ -184,13 +187,28 @@ class RayEngine:
                 ray.init(num_cpus=local_cpus, include_dashboard=False, logging_level="ERROR", log_to_driver=False)
             else:
                 _cluster_address(url, "ray")
-                ray.init(address=url, logging_level="ERROR", log_to_driver=False)
+                self._connect(url)
         except (ConnectionError, RuntimeError, TimeoutError, ValueError) as error:
             raise InputError(f"--cluster {url}: cannot start or reach Ray ({str(error).splitlines()[0]})")
         self.remote = ray.remote(num_cpus=1, max_retries=self.MAX_RETRIES)(work)
         self.slots = max(2, 2 * int(ray.cluster_resources().get("CPU", 1)))
         self.describe = f"Ray cluster {url or '(local)'}, {int(ray.cluster_resources().get('CPU', 1))} CPUs"
         self._running = set()
+
+    def _connect(self, url: str):
+        """Ray's client, connected to `url`. A busy head can fail a client's first connection: its client
+        server starts one server process per client, and gives up ("Initialization failure from server") if
+        that process is slow to come up. So that refusal, and only it, is tried again, CONNECT_TRIES times in
+        all (an address with no cluster behind it fails after Ray's own tries, as before)."""
+        for attempt in range(self.CONNECT_TRIES):
+            try:
+                self.ray.init(address=url, logging_level="ERROR", log_to_driver=False)
+                return
+            except ConnectionAbortedError:  # Ray's client: "Initialization failure from server"
+                self.ray.shutdown()
+                if attempt + 1 == self.CONNECT_TRIES:
+                    raise
+                time.sleep(self.CONNECT_WAIT)
 
     def submit(self, item):
         reference = self.remote.remote(item, self.settings)
