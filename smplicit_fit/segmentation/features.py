@@ -56,6 +56,16 @@ class ScanFeatures:
     neighbours: np.ndarray
     parts: np.ndarray
 
+    @property
+    def coloured(self) -> bool:
+        """Whether every point has a colour (the colour block's flag)."""
+        return bool(self.values[:, COLOUR_START].all())
+
+    @property
+    def colours(self) -> np.ndarray:
+        """(N, 3) the points' colours, 0..1 sRGB (zeros where the scan has none)."""
+        return self.values[:, COLOUR_START + 1:COLOUR_START + 4].astype(np.float64)
+
 
 def neighbour_graph(points: np.ndarray, workers: int = -1) -> np.ndarray:
     """(N, K) the NEIGHBOURS nearest points of each point within REACH (the point itself where fewer)."""

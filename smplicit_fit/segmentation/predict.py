@@ -28,7 +28,6 @@ from ..body import PART_INDEX
 from ..errors import InputError
 from ..garment_classes import LABELS
 from .features import (
-    COLOUR_START,
     FEATURE_NAMES,
     ScanFeatures,
     input_width,
@@ -82,7 +81,7 @@ class Segmenter:
         inputs = torch.as_tensor(network_input(features.values, features.neighbours))
         with torch.no_grad():
             plain = torch.softmax(self.net(without_colour(inputs)), 1).double()
-            if not (colour and features.values[:, COLOUR_START].all()):
+            if not (colour and features.coloured):
                 return plain.numpy()
             coloured = torch.softmax(self.net(inputs), 1).double()
         blend = coloured ** NETWORK_COLOUR_SHARE * plain ** (1 - NETWORK_COLOUR_SHARE)
@@ -138,6 +137,11 @@ class ScanGraph:
         nearest = (cKDTree(points[subset]).query(points, workers=-1)[1] if len(subset) < len(points)
                    else np.arange(len(points)))
         return cls(points, subset, neighbours, graph_edges(neighbours), nearest)
+
+    @classmethod
+    def reused(cls, graph: "ScanGraph | None", points: np.ndarray, seed: int = 0) -> "ScanGraph":
+        """`graph` where it was made of these very points, else a new one of them."""
+        return graph if graph is not None and graph.points is points else cls.of(points, seed)
 
 
 def smoothed_labels(probabilities: np.ndarray, edges: np.ndarray, smoothness: float = SMOOTHNESS) -> np.ndarray:
@@ -227,8 +231,7 @@ def segment_scan_points(body, state, points, normals, colours=None, segmenter: S
     fitted body `state`; colours (N, 3) uint8 or None. At most SEGMENT_POINTS of them are labelled by the
     network (a seeded subset), the rest by their nearest labelled point. graph: the points' `ScanGraph`
     where an earlier segmentation of the same points made it (else made here from the seed)."""
-    if graph is None or graph.points is not points:
-        graph = ScanGraph.of(points, seed)
+    graph = ScanGraph.reused(graph, points, seed)
     subset = graph.subset
     features = scan_features(body, state, points[subset], normals[subset],
                              None if colours is None else colours[subset], neighbours=graph.neighbours)
@@ -245,9 +248,8 @@ def segment_points(features: ScanFeatures, segmenter: Segmenter | None = None, c
     probabilities = segmenter.probabilities(features, colour)
     edges = graph_edges(features.neighbours) if edges is None else edges
     labels = smoothed_labels(probabilities, edges)
-    if colour and features.values[:, COLOUR_START].all():  # every point has a colour
-        colours = features.values[:, COLOUR_START + 1:COLOUR_START + 4].astype(np.float64)
-        weighted = probabilities * colour_posterior(colours, labels, probabilities) ** COLOUR_WEIGHT
+    if colour and features.coloured:
+        weighted = probabilities * colour_posterior(features.colours, labels, probabilities) ** COLOUR_WEIGHT
         probabilities = weighted / weighted.sum(1, keepdims=True)
         labels = smoothed_labels(probabilities, edges)
     labels, notes = agreeing_labels(labels, probabilities, edges, features.parts)

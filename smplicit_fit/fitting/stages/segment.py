@@ -36,8 +36,7 @@ def run(fit: FitRun, stage: SegmentStage) -> FitRun:
 def _by_model(fit: FitRun, stage: SegmentStage, colours):
     """The network's labels for the target's points, and notes."""
     segmenter = load_segmenter(stage.network or WEIGHTS)
-    if fit.segment_graph is None or fit.segment_graph.points is not fit.target.points:
-        fit.segment_graph = ScanGraph.of(fit.target.points, fit.seed)
+    fit.segment_graph = ScanGraph.reused(fit.segment_graph, fit.target.points, fit.seed)
     labels, notes = segment_scan_points(fit.body, fit.params, fit.target.points, fit.target.normals, colours,
                                         segmenter, seed=fit.seed, graph=fit.segment_graph)
     colour_note = "with" if colours is not None else "without"
