@@ -54,6 +54,7 @@ def _edited(tmp_path, old, new):
         ('free = ["orientation", "translation", "shape"]', 'free = ["orientation", "height"]', "height"),
         ("skin = 1.0, inside = 2.0", "skn = 1.0, inside = 2.0", "skn"),
         ('schedule = "cosine"', 'schedule = "sometimes"', "schedule"),
+        ("warmup = 10", "warmup = 30", "warmup"),  # as long as body-all itself
         # A field that the stage's kind does not have is as wrong as an unknown one.
         ('kind = "garments"\nfree = ["z"]', 'kind = "garments"\nhypotheses = 2\nfree = ["z"]', "stages[9].hypotheses"),
         ('kind = "extract"\nresolution = 192', 'kind = "extract"\nresolution = 192\niterations = 3', "iterations"),
@@ -66,6 +67,41 @@ def test_recipe_errors_name_the_key(tmp_path, old, new, named):
         load_recipe(_edited(tmp_path, old, new))
     message = str(info.value)
     assert named in message and "\n" not in message
+
+
+def test_warmup_ramps_the_rate_up_to_the_schedule_s():
+    from smplicit_fit.fitting.recipe import BodyStage, learning_rate
+
+    stage = BodyStage("b", iterations=40, lr=0.02, schedule="cosine", warmup=4)
+    plain = BodyStage("b", iterations=40, lr=0.02, schedule="cosine")
+    assert [learning_rate(stage, k) / learning_rate(plain, k) for k in range(6)] == pytest.approx(
+        [0.2, 0.4, 0.6, 0.8, 1.0, 1.0])
+    assert learning_rate(plain, 0) == pytest.approx(0.02) and learning_rate(plain, 40) == pytest.approx(0.002)
+
+
+def test_warmup_keeps_adam_s_first_steps_from_throwing_a_near_fit_off():
+    """From next to the minimum of a stiff quadratic in 50 parameters, Adam's full-size first step moves every
+    parameter by about lr and the loss jumps; ramped up, the stage never climbs far above where it started."""
+    import torch
+
+    from smplicit_fit.fitting.optimise import optimise
+    from smplicit_fit.fitting.recipe import BodyStage
+
+    def worst_climb(warmup: int) -> float:
+        x = torch.full((50,), 1e-3, requires_grad=True)
+        stiffness = torch.linspace(1.0, 100.0, 50)
+        losses = []
+
+        def evaluate():
+            loss = (stiffness * x.square()).sum()
+            losses.append(float(loss.detach()))
+            return loss, {}
+        optimise(BodyStage("b", iterations=30, lr=0.02, schedule="cosine", warmup=warmup), [{"params": [x]}],
+                 evaluate)
+        return max(losses) / losses[0]
+
+    assert worst_climb(0) > 50
+    assert worst_climb(10) < 20
 
 
 def test_stages_that_need_an_earlier_one_are_refused_without_it():

@@ -50,6 +50,7 @@ class OptimisedStage:
     lr: float = 0.02
     schedule: str = "constant"  # learning rate over the stage: constant, linear (to 10%), cosine (to 10%)
     tolerance: float = 0.0  # stop when the loss improves by less than this fraction over 20 iterations
+    warmup: int = 0  # iterations over which the learning rate ramps up to the schedule's (`learning_rate`)
     points: int = 4000  # scan points per iteration (per garment in garment stages)
     weights: dict[str, float] = field(default_factory=dict)  # term -> weight (BODY_TERMS or GARMENT_TERMS)
 
@@ -216,6 +217,9 @@ def _validate_optimised(stage: OptimisedStage, where: str) -> None:
         raise InputError(f"{where}.schedule: {stage.schedule!r} is not one of {', '.join(SCHEDULES)}")
     if stage.iterations < 0 or stage.lr <= 0 or stage.points < 100:
         raise InputError(f"{where}: iterations must be >= 0, lr > 0 and points >= 100")
+    if not 0 <= stage.warmup < max(1, stage.iterations):
+        raise InputError(f"{where}.warmup: {stage.warmup} must be >= 0 and fewer than the stage's {stage.iterations} "
+                         f"iterations")
 
 
 def load_recipe(path_or_name: str | None) -> Recipe:
@@ -248,10 +252,20 @@ def _recipe_of_outfit(path: str) -> Recipe:
 
 
 def learning_rate(stage: OptimisedStage, iteration: int) -> float:
-    """The stage's learning rate at `iteration` under its schedule."""
+    """The stage's learning rate at `iteration` under its schedule, times (k + 1) / (warmup + 1) over its first
+    `warmup` iterations k.
+
+    Adam's first steps move every parameter by about the learning rate, whatever its gradient. From a body that
+    is already nearly right (body-all after body-pose, body-clothed after body-all) that threw the whole body
+    off: the loss rose 3 to 10 times in the first steps and the stage spent half its iterations coming back
+    (bench/RESULTS.md, "Learning-rate warm-up")."""
     t = iteration / max(1, stage.iterations)
     if stage.schedule == "linear":
-        return stage.lr * (1 - 0.9 * t)
-    if stage.schedule == "cosine":
-        return stage.lr * (0.1 + 0.45 * (1 + math.cos(math.pi * t)))
-    return stage.lr
+        rate = stage.lr * (1 - 0.9 * t)
+    elif stage.schedule == "cosine":
+        rate = stage.lr * (0.1 + 0.45 * (1 + math.cos(math.pi * t)))
+    else:
+        rate = stage.lr
+    if iteration < stage.warmup:
+        rate *= (iteration + 1) / (stage.warmup + 1)
+    return rate
