@@ -104,22 +104,27 @@ def test_one_lower_garment_and_hair_that_starts_on_the_scalp():
     assert np.all(out[150:200] == LABELS["upper"]) and notes
 
 
-def test_no_lower_garment_on_the_feet():
-    """A skirt (points 0-199) and a shoe whose top the network gave the skirt (200-259 of 200-299): the piece
-    on the foot takes its next class; the skirt's own hem on the foot (198, 199) stays."""
-    n = 300
+def test_no_lower_garment_on_the_feet_or_the_hands():
+    """A skirt (points 0-199), a shoe whose top the network gave the skirt (200-259 of 200-299) and a hand it
+    gave the skirt too (300-379): the pieces on the foot and the hand take their next class; the skirt's own
+    hem on the foot (198, 199) stays."""
+    n = 380
     parts = np.full(n, PART_INDEX["upperleg_l"])
-    parts[198:] = PART_INDEX["foot_l"]
+    parts[198:300] = PART_INDEX["foot_l"]
+    parts[300:340], parts[340:] = PART_INDEX["lowerarm_r"], PART_INDEX["hand_r"]
     labels = np.full(n, LABELS["skirt"], np.uint8)
-    labels[260:] = LABELS["shoes"]
+    labels[260:300] = LABELS["shoes"]
     probabilities = np.full((n, 6), 0.01)
     probabilities[np.arange(n), labels] = 0.8
-    probabilities[200:260, LABELS["shoes"]] = 0.15  # the stray piece's next class
+    probabilities[200:260, LABELS["shoes"]] = 0.15  # the stray pieces' next classes
+    probabilities[300:, LABELS["skin"]] = 0.15
     neighbours = _chain(n)
-    neighbours[199, 1], neighbours[200, 0] = 199, 200  # the shoe top is not joined to the skirt
+    for end in (199, 299):  # neither the shoe top nor the hand is joined to the skirt
+        neighbours[end, 1], neighbours[end + 1, 0] = end, end + 1
     out, notes = predict.agreeing_labels(labels, probabilities, predict.graph_edges(neighbours), parts)
     assert np.all(out[:200] == LABELS["skirt"])
-    assert np.all(out[200:] == LABELS["shoes"]) and notes
+    assert np.all(out[200:300] == LABELS["shoes"]) and notes
+    assert np.all(out[300:] == LABELS["skin"])
 
 
 class _FixedScores:

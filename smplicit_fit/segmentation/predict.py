@@ -10,7 +10,7 @@ cut runs again with the probabilities weighted by how well each point's colour f
 sees a few centimetres; the colour models see the whole scan, so a waistband under a top's hem goes with the
 rest of its garment's colour. Then the labels are made to agree with what the garment models are: one lower
 garment (every pants or skirt point takes the one of the two with more probability over them) and none of
-it on the feet, hair that starts on the scalp (a piece of hair that does not reach the head takes its next
+it on the feet or the arms, hair that starts on the scalp (a piece of hair that does not reach the head takes its next
 class), shoes only on the feet and ankles, and no garment piece too small to be one.
 """
 import os
@@ -41,9 +41,10 @@ from .network import SegmentNet
 WEIGHTS = os.path.join(os.path.dirname(__file__), "weights", "segment.pt")
 SMOOTHNESS = 0.6  # graph-cut cost of one neighbour pair with different labels, in units of -log(probability)
 SHOE_PARTS = ("foot_l", "foot_r", "lowerleg_l", "lowerleg_r")
-# A piece of the lower garment lying mostly on these is not one: trousers and skirts end above the feet
-# (a bench scan's shoe tops, labelled skirt, pulled its fitted skirt down to the feet: 26 mm off the scan).
-FOOT_PARTS = ("foot_l", "foot_r")
+# A piece of the lower garment lying mostly off these is not one: trousers and skirts end above the feet (a bench
+# scan's shoe tops, labelled skirt, pulled its fitted skirt down to the feet: 26 mm off the scan), and no hand
+# wears them (the statue's raised hand, labelled pants, gave a pair of pants fitted 555 mm off its points).
+LOWER_GARMENT_PARTS = ("torso", "upperleg_l", "upperleg_r", "lowerleg_l", "lowerleg_r")
 MIN_PIECE = 60  # points: a garment piece smaller than this takes its next class
 # Points the network labels on one scan: its neighbourhoods were learnt on wardrobe scans of about this many
 # vertices, so a denser scan is labelled on a random subset of this size (each other point then takes its
@@ -197,13 +198,15 @@ def agreeing_labels(labels, probabilities, edges, parts) -> tuple:
             else "skirt"
         out[lower] = LABELS[chosen]
         pieces = _pieces(out, edges, lower)
-        feet = np.isin(parts, [PART_INDEX[p] for p in FOOT_PARTS])
+        off_legs = ~np.isin(parts, [PART_INDEX[p] for p in LOWER_GARMENT_PARTS])
         count = len(out)
-        on_feet = np.bincount(pieces[lower & feet], minlength=count) > 0.5 * np.bincount(pieces[lower], minlength=count)
-        stray = lower & on_feet[np.maximum(pieces, 0)]
+        mostly_off = (np.bincount(pieces[lower & off_legs], minlength=count)
+                      > 0.5 * np.bincount(pieces[lower], minlength=count))
+        stray = lower & mostly_off[np.maximum(pieces, 0)]
         if stray.any():
             out[stray] = _next_class(probabilities, stray, [LABELS["pants"], LABELS["skirt"]])
-            notes.append(f"{int(stray.sum())} lower-garment points on the feet taken as the next class")
+            notes.append(f"{int(stray.sum())} lower-garment points off the hips and legs (feet, arms, head) taken "
+                         "as the next class")
     shoes = out == LABELS["shoes"]
     off_feet = shoes & ~np.isin(parts, [PART_INDEX[p] for p in SHOE_PARTS])
     out[off_feet] = _next_class(probabilities, off_feet, [LABELS["shoes"]])
