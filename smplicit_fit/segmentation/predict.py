@@ -10,8 +10,8 @@ cut runs again with the probabilities weighted by how well each point's colour f
 sees a few centimetres; the colour models see the whole scan, so a waistband under a top's hem goes with the
 rest of its garment's colour. Then the labels are made to agree with what the garment models are: one lower
 garment (every pants or skirt point takes the one of the two with more probability over them) and none of
-it on the feet or the arms, hair that starts on the scalp (a piece of hair that does not reach the head takes its next
-class), shoes only on the feet and ankles, and no garment piece too small to be one.
+it on the feet or the arms, hair that starts on the scalp (a piece of hair that does not reach the head
+takes its next class), shoes only on the feet and ankles, and no garment piece too small to be one.
 """
 import os
 from dataclasses import dataclass
