@@ -54,7 +54,7 @@ def _edited(tmp_path, old, new):
         ('free = ["orientation", "translation", "shape"]', 'free = ["orientation", "height"]', "height"),
         ("skin = 1.0, inside = 2.0", "skn = 1.0, inside = 2.0", "skn"),
         ('schedule = "cosine"', 'schedule = "sometimes"', "schedule"),
-        ("warmup = 10", "warmup = 30", "warmup"),  # as long as body-all itself
+        ("warmup = 10", "warmup = -1", "warmup"),
         # A field that the stage's kind does not have is as wrong as an unknown one.
         ('kind = "garments"\nfree = ["z"]', 'kind = "garments"\nhypotheses = 2\nfree = ["z"]', "stages[9].hypotheses"),
         ('kind = "extract"\nresolution = 192', 'kind = "extract"\nresolution = 192\niterations = 3', "iterations"),
@@ -77,6 +77,8 @@ def test_warmup_ramps_the_rate_up_to_the_schedule_s():
     assert [learning_rate(stage, k) / learning_rate(plain, k) for k in range(6)] == pytest.approx(
         [0.2, 0.4, 0.6, 0.8, 1.0, 1.0])
     assert learning_rate(plain, 0) == pytest.approx(0.02) and learning_rate(plain, 40) == pytest.approx(0.002)
+    short = BodyStage("b", iterations=2, lr=0.02, warmup=4)  # a recipe cut short for a quick try: still ramping
+    assert [learning_rate(short, k) for k in range(2)] == pytest.approx([0.004, 0.008])
 
 
 def test_warmup_keeps_adam_s_first_steps_from_throwing_a_near_fit_off():

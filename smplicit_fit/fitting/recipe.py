@@ -217,9 +217,8 @@ def _validate_optimised(stage: OptimisedStage, where: str) -> None:
         raise InputError(f"{where}.schedule: {stage.schedule!r} is not one of {', '.join(SCHEDULES)}")
     if stage.iterations < 0 or stage.lr <= 0 or stage.points < 100:
         raise InputError(f"{where}: iterations must be >= 0, lr > 0 and points >= 100")
-    if not 0 <= stage.warmup < max(1, stage.iterations):
-        raise InputError(f"{where}.warmup: {stage.warmup} must be >= 0 and fewer than the stage's {stage.iterations} "
-                         f"iterations")
+    if stage.warmup < 0:  # one longer than the stage is kept: a recipe shortened for a quick try still runs
+        raise InputError(f"{where}.warmup: {stage.warmup} must be >= 0")
 
 
 def load_recipe(path_or_name: str | None) -> Recipe:
