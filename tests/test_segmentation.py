@@ -254,9 +254,10 @@ SHORTS = ("pants", "shorts", {"length": 0.1, "loose": 0.3})
 LONG_HAIR = ("hair", "long", {"length": 1.0, "lift": 0.3})
 
 
-def _segmented(anny_body, outfit, seed, colour=True, recipe="scan"):
+def _segmented(anny_body, outfit, seed, colour=True, recipe="scan-fast"):
     """(truth labels, the fit's labels, the fit's outfit) for a scan in the named outfit, segmented after
-    the recipe's body stages (no garments fitted)."""
+    the recipe's body stages (no garments fitted). The fast recipe by default: on these five scans each
+    case's measure came out within 0.008 of the default recipe's, 5 s sooner a case."""
     from smplicit_fit.fitting.fit import fit_scan
     from smplicit_fit.scans import read_scan, write_scan_ply
 
